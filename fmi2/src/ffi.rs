@@ -1,0 +1,1154 @@
+//! The C boundary: every FMI function as a generic `unsafe fn` over the model type. Each one
+//! catches panics, checks its pointers, checks the call sequence and then calls the safe
+//! [`Instance`] API; errors are logged with the function name and returned as `fmi2Error`.
+//! [`crate::export_fmu!`] turns these into the 34 unprefixed `extern "C"` symbols.
+
+use crate::error::CallError;
+use crate::instance::{Instance, Snapshot};
+use crate::logger::Logger;
+use crate::model::Model;
+use crate::types::*;
+use crate::variables::Kind;
+use std::ffi::{CStr, c_char, c_int};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::path::PathBuf;
+
+fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
+    p.downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| p.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown panic".into())
+}
+
+/// Runs `f` on the instance behind `c`: null and magic checks, panic guard, logging of
+/// errors, worst status returned.
+unsafe fn with_instance<M: Model>(
+    c: fmi2Component,
+    function: &'static str,
+    f: impl FnOnce(&mut Instance<M>) -> Result<fmi2Status, CallError>,
+) -> fmi2Status {
+    if c.is_null() {
+        return fmi2Error;
+    }
+    // SAFETY: a non-null component was returned by our fmi2Instantiate and is not freed
+    // (the importer's duty); the magic check catches a component of another model.
+    let inst = unsafe { &mut *(c as *mut Instance<M>) };
+    if !inst.is_valid() {
+        return fmi2Error;
+    }
+    match catch_unwind(AssertUnwindSafe(|| f(&mut *inst))) {
+        Ok(Ok(status)) => status,
+        Ok(Err(e)) => {
+            inst.on_error(&e);
+            inst.logger.error(&e.to_string());
+            fmi2Error
+        }
+        Err(p) => {
+            inst.state = crate::instance::State::Error;
+            inst.logger.error(&format!(
+                "{function}: internal error (panic): {}",
+                panic_text(&*p)
+            ));
+            fmi2Error
+        }
+    }
+}
+
+/// A slice from an importer's pointer and count; null is allowed only for count 0.
+unsafe fn slice<'a, T>(
+    p: *const T,
+    n: usize,
+    function: &'static str,
+    argument: &'static str,
+) -> Result<&'a [T], CallError> {
+    if n == 0 {
+        Ok(&[])
+    } else if p.is_null() {
+        Err(CallError::Null { function, argument })
+    } else {
+        // SAFETY: the importer guarantees `n` valid elements behind a non-null pointer.
+        Ok(unsafe { std::slice::from_raw_parts(p, n) })
+    }
+}
+
+unsafe fn slice_mut<'a, T>(
+    p: *mut T,
+    n: usize,
+    function: &'static str,
+    argument: &'static str,
+) -> Result<&'a mut [T], CallError> {
+    if n == 0 {
+        Ok(&mut [])
+    } else if p.is_null() {
+        Err(CallError::Null { function, argument })
+    } else {
+        // SAFETY: as in `slice`, and the importer does not alias the output buffer.
+        Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
+    }
+}
+
+unsafe fn string(p: fmi2String) -> Option<String> {
+    if p.is_null() {
+        None
+    } else {
+        // SAFETY: a non-null fmi2String is a NUL-terminated C string.
+        Some(unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
+    }
+}
+
+/// `fmuResourceLocation` to a path: `file:///p`, `file:////p` (sent by some importers),
+/// `file://localhost/p`, `file:/p` or a plain path; percent-encoding decoded.
+pub fn parse_resource_location(uri: &str) -> Result<PathBuf, String> {
+    let rest = if let Some(r) = uri.strip_prefix("file://localhost/") {
+        format!("/{r}")
+    } else if let Some(r) = uri.strip_prefix("file://") {
+        if !r.starts_with('/') {
+            return Err(format!("resource location '{uri}' names a remote host"));
+        }
+        r.to_string()
+    } else if let Some(r) = uri.strip_prefix("file:") {
+        r.to_string()
+    } else if uri.contains("://") {
+        return Err(format!("resource location '{uri}' is not a file URI"));
+    } else {
+        return Ok(PathBuf::from(uri));
+    };
+    let trimmed = format!("/{}", rest.trim_start_matches('/'));
+    percent_decode(&trimmed).map(PathBuf::from)
+}
+
+fn percent_decode(s: &str) -> Result<String, String> {
+    let b = s.as_bytes();
+    let mut out = Vec::with_capacity(b.len());
+    let mut i = 0;
+    while i < b.len() {
+        if b[i] == b'%' {
+            let hex = s
+                .get(i + 1..i + 3)
+                .and_then(|h| u8::from_str_radix(h, 16).ok())
+                .ok_or_else(|| format!("bad percent-encoding in '{s}'"))?;
+            out.push(hex);
+            i += 3;
+        } else {
+            out.push(b[i]);
+            i += 1;
+        }
+    }
+    String::from_utf8(out).map_err(|_| format!("resource location '{s}' is not UTF-8"))
+}
+
+pub fn get_types_platform() -> *const c_char {
+    TYPES_PLATFORM.as_ptr()
+}
+
+pub fn get_version() -> *const c_char {
+    FMI_VERSION.as_ptr()
+}
+
+/// # Safety
+/// The arguments must satisfy the FMI 2.0 contract of `fmi2Instantiate`.
+pub unsafe fn instantiate<M: Model>(
+    instance_name: fmi2String,
+    fmu_type: fmi2Type,
+    guid: fmi2String,
+    resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    let r = catch_unwind(AssertUnwindSafe(|| {
+        if functions.is_null() {
+            return std::ptr::null_mut();
+        }
+        // SAFETY: non-null pointer to the importer's callback struct; we copy it.
+        let cb = unsafe { *functions };
+        // SAFETY: strings from the importer are NUL-terminated or null.
+        let name = unsafe { string(instance_name) }.unwrap_or_default();
+        let logger = Logger::new(cb.logger, cb.componentEnvironment, &name, logging_on != 0);
+        if name.is_empty() {
+            logger.error("fmi2Instantiate: instanceName must be a non-empty string");
+            return std::ptr::null_mut();
+        }
+        // SAFETY: as above.
+        let Some(guid) = (unsafe { string(guid) }) else {
+            logger.error("fmi2Instantiate: fmuGUID is a null pointer");
+            return std::ptr::null_mut();
+        };
+        // SAFETY: as above.
+        let resources = match unsafe { string(resource_location) } {
+            None => None,
+            Some(uri) if uri.is_empty() => None,
+            Some(uri) => match parse_resource_location(&uri) {
+                Ok(p) => Some(p),
+                Err(e) => {
+                    logger.error(&format!("fmi2Instantiate: {e}"));
+                    return std::ptr::null_mut();
+                }
+            },
+        };
+        let resource_text = format!("{resources:?}");
+        match Instance::<M>::new(logger, fmu_type == fmi2CoSimulation, &guid, resources) {
+            Ok(inst) => {
+                inst.logger.call(|| {
+                    format!("fmi2Instantiate(instanceName=\"{name}\", resources={resource_text})")
+                });
+                Box::into_raw(Box::new(inst)) as fmi2Component
+            }
+            Err(msg) => {
+                let logger = Logger::new(cb.logger, cb.componentEnvironment, &name, true);
+                logger.error(&msg);
+                std::ptr::null_mut()
+            }
+        }
+    }));
+    r.unwrap_or(std::ptr::null_mut())
+}
+
+/// # Safety
+/// `c` must come from `fmi2Instantiate` of the same model and not be freed yet.
+pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
+    if c.is_null() {
+        return;
+    }
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: see `with_instance`.
+        let inst = unsafe { &*(c as *const Instance<M>) };
+        if !inst.is_valid() || inst.enter("fmi2FreeInstance").is_err() {
+            inst.logger
+                .error("fmi2FreeInstance: not an instance of this FMU");
+            return;
+        }
+        inst.logger.call(|| "fmi2FreeInstance()".into());
+        // SAFETY: the box was created by `instantiate`.
+        drop(unsafe { Box::from_raw(c as *mut Instance<M>) });
+    }));
+}
+
+/// # Safety
+/// FMI 2.0 contract of `fmi2SetDebugLogging`.
+pub unsafe fn set_debug_logging<M: Model>(
+    c: fmi2Component,
+    on: fmi2Boolean,
+    n: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    const F: &str = "fmi2SetDebugLogging";
+    // SAFETY: contract of the caller.
+    unsafe {
+        with_instance::<M>(c, F, |inst| {
+            inst.enter(F)?;
+            let cats = slice(categories, n, F, "categories")?;
+            let mut names = Vec::with_capacity(n);
+            for &p in cats {
+                names.push(string(p).ok_or(CallError::Null {
+                    function: F,
+                    argument: "categories[i]",
+                })?);
+            }
+            inst.logger
+                .set_debug_logging(on != 0, &names)
+                .map_err(|message| CallError::Invalid {
+                    function: F,
+                    message,
+                })?;
+            Ok(fmi2OK)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn setup_experiment<M: Model>(
+    c: fmi2Component,
+    _tolerance_defined: fmi2Boolean,
+    _tolerance: f64,
+    start_time: f64,
+    stop_time_defined: fmi2Boolean,
+    stop_time: f64,
+) -> fmi2Status {
+    // SAFETY: contract of the caller.
+    unsafe {
+        with_instance::<M>(c, "fmi2SetupExperiment", |inst| {
+            inst.logger.call(|| format!("fmi2SetupExperiment(startTime={start_time}, stopTimeDefined={stop_time_defined}, stopTime={stop_time})"));
+            inst.setup_experiment(start_time, (stop_time_defined != 0).then_some(stop_time))?;
+            Ok(fmi2OK)
+        })
+    }
+}
+
+macro_rules! simple {
+    ($(#[$m:meta])* $fn:ident, $name:literal, $method:ident) => {
+        $(#[$m])*
+        /// # Safety
+        /// FMI 2.0 contract.
+        pub unsafe fn $fn<M: Model>(c: fmi2Component) -> fmi2Status {
+            // SAFETY: contract of the caller.
+            unsafe {
+                with_instance::<M>(c, $name, |inst| {
+                    inst.logger.call(|| concat!($name, "()").into());
+                    inst.$method()?;
+                    Ok(fmi2OK)
+                })
+            }
+        }
+    };
+}
+
+simple!(
+    enter_initialization_mode,
+    "fmi2EnterInitializationMode",
+    enter_initialization_mode
+);
+simple!(
+    exit_initialization_mode,
+    "fmi2ExitInitializationMode",
+    exit_initialization_mode
+);
+simple!(terminate, "fmi2Terminate", terminate);
+simple!(reset, "fmi2Reset", reset);
+
+fn real_col(v: &crate::Values) -> &[f64] {
+    &v.reals
+}
+fn int_col(v: &crate::Values) -> &[i32] {
+    &v.integers
+}
+fn bool_col(v: &crate::Values) -> &[bool] {
+    &v.booleans
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn get_real<M: Model>(
+    c: fmi2Component,
+    vr: *const u32,
+    n: usize,
+    out: *mut f64,
+) -> fmi2Status {
+    const F: &str = "fmi2GetReal";
+    // SAFETY: contract of the caller.
+    unsafe {
+        with_instance::<M>(c, F, |inst| {
+            let vrs = slice(vr, n, F, "vr")?;
+            let out = slice_mut(out, n, F, "value")?;
+            inst.get(F, Kind::Real, vrs, out, real_col)?;
+            Ok(fmi2OK)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn get_integer<M: Model>(
+    c: fmi2Component,
+    vr: *const u32,
+    n: usize,
+    out: *mut c_int,
+) -> fmi2Status {
+    const F: &str = "fmi2GetInteger";
+    // SAFETY: contract of the caller.
+    unsafe {
+        with_instance::<M>(c, F, |inst| {
+            let vrs = slice(vr, n, F, "vr")?;
+            let out = slice_mut(out, n, F, "value")?;
+            inst.get(F, Kind::Integer, vrs, out, int_col)?;
+            Ok(fmi2OK)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn get_boolean<M: Model>(
+    c: fmi2Component,
+    vr: *const u32,
+    n: usize,
+    out: *mut c_int,
+) -> fmi2Status {
+    const F: &str = "fmi2GetBoolean";
+    // SAFETY: contract of the caller.
+    unsafe {
+        with_instance::<M>(c, F, |inst| {
+            let vrs = slice(vr, n, F, "vr")?;
+            let out = slice_mut(out, n, F, "value")?;
+            let mut tmp = vec![false; n];
+            inst.get(F, Kind::Boolean, vrs, &mut tmp, bool_col)?;
+            out.iter_mut()
+                .zip(tmp)
+                .for_each(|(o, b)| *o = c_int::from(b));
+            Ok(fmi2OK)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn set_real<M: Model>(
+    c: fmi2Component,
+    vr: *const u32,
+    n: usize,
+    val: *const f64,
+) -> fmi2Status {
+    const F: &str = "fmi2SetReal";
+    // SAFETY: contract of the caller.
+    unsafe {
+        with_instance::<M>(c, F, |inst| {
+            let vrs = slice(vr, n, F, "vr")?;
+            let vals = slice(val, n, F, "value")?;
+            inst.set(F, Kind::Real, vrs, vals, |v| &mut v.reals)?;
+            Ok(fmi2OK)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn set_integer<M: Model>(
+    c: fmi2Component,
+    vr: *const u32,
+    n: usize,
+    val: *const c_int,
+) -> fmi2Status {
+    const F: &str = "fmi2SetInteger";
+    // SAFETY: contract of the caller.
+    unsafe {
+        with_instance::<M>(c, F, |inst| {
+            let vrs = slice(vr, n, F, "vr")?;
+            let vals = slice(val, n, F, "value")?;
+            inst.set(F, Kind::Integer, vrs, vals, |v| &mut v.integers)?;
+            Ok(fmi2OK)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn set_boolean<M: Model>(
+    c: fmi2Component,
+    vr: *const u32,
+    n: usize,
+    val: *const c_int,
+) -> fmi2Status {
+    const F: &str = "fmi2SetBoolean";
+    // SAFETY: contract of the caller.
+    unsafe {
+        with_instance::<M>(c, F, |inst| {
+            let vrs = slice(vr, n, F, "vr")?;
+            let vals: Vec<bool> = slice(val, n, F, "value")?.iter().map(|&b| b != 0).collect();
+            inst.set(F, Kind::Boolean, vrs, &vals, |v| &mut v.booleans)?;
+            Ok(fmi2OK)
+        })
+    }
+}
+
+/// The model has no string variables: any reference is unknown.
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn get_string<M: Model>(
+    c: fmi2Component,
+    vr: *const u32,
+    n: usize,
+    _out: *mut fmi2String,
+) -> fmi2Status {
+    const F: &str = "fmi2GetString";
+    // SAFETY: contract of the caller.
+    unsafe { strings::<M>(c, F, vr, n) }
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn set_string<M: Model>(
+    c: fmi2Component,
+    vr: *const u32,
+    n: usize,
+    _val: *const fmi2String,
+) -> fmi2Status {
+    const F: &str = "fmi2SetString";
+    // SAFETY: contract of the caller.
+    unsafe { strings::<M>(c, F, vr, n) }
+}
+
+unsafe fn strings<M: Model>(
+    c: fmi2Component,
+    function: &'static str,
+    vr: *const u32,
+    n: usize,
+) -> fmi2Status {
+    // SAFETY: contract of the caller.
+    unsafe {
+        with_instance::<M>(c, function, |inst| {
+            inst.enter(function)?;
+            match slice(vr, n, function, "vr")?.first() {
+                None => Ok(fmi2OK),
+                Some(&vr) => Err(CallError::UnknownVr {
+                    function,
+                    kind: "String",
+                    vr,
+                }),
+            }
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    const F: &str = "fmi2GetFMUstate";
+    // SAFETY: contract of the caller.
+    unsafe {
+        with_instance::<M>(c, F, |inst| {
+            inst.enter(F)?;
+            if state.is_null() {
+                return Err(CallError::Null {
+                    function: F,
+                    argument: "FMUstate",
+                });
+            }
+            let snap = inst.snapshot();
+            let existing = *state as *mut Snapshot<M>;
+            if !existing.is_null() && (*existing).is_valid() {
+                *existing = snap;
+            } else {
+                *state = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
+            }
+            Ok(fmi2OK)
+        })
+    }
+}
+
+unsafe fn snapshot_ref<'a, M: Model>(
+    function: &'static str,
+    state: fmi2FMUstate,
+) -> Result<&'a Snapshot<M>, CallError> {
+    if state.is_null() {
+        return Err(CallError::Null {
+            function,
+            argument: "FMUstate",
+        });
+    }
+    // SAFETY: a non-null FMU state was created by fmi2GetFMUstate / fmi2DeSerializeFMUstate.
+    let s = unsafe { &*(state as *const Snapshot<M>) };
+    if s.is_valid() {
+        Ok(s)
+    } else {
+        Err(CallError::Invalid {
+            function,
+            message: "FMUstate was not created by this FMU".into(),
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    const F: &str = "fmi2SetFMUstate";
+    // SAFETY: contract of the caller.
+    unsafe {
+        with_instance::<M>(c, F, |inst| {
+            inst.enter(F)?;
+            let s = snapshot_ref::<M>(F, state)?;
+            inst.restore(s);
+            Ok(fmi2OK)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    const F: &str = "fmi2FreeFMUstate";
+    // SAFETY: contract of the caller.
+    unsafe {
+        with_instance::<M>(c, F, |inst| {
+            inst.enter(F)?;
+            if state.is_null() || (*state).is_null() {
+                return Ok(fmi2OK);
+            }
+            snapshot_ref::<M>(F, *state)?;
+            drop(Box::from_raw(*state as *mut Snapshot<M>));
+            *state = std::ptr::null_mut();
+            Ok(fmi2OK)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn serialized_fmu_state_size<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
+    const F: &str = "fmi2SerializedFMUstateSize";
+    // SAFETY: contract of the caller.
+    unsafe {
+        with_instance::<M>(c, F, |inst| {
+            inst.enter(F)?;
+            let s = snapshot_ref::<M>(F, state)?;
+            if size.is_null() {
+                return Err(CallError::Null {
+                    function: F,
+                    argument: "size",
+                });
+            }
+            *size = Instance::<M>::serialize(s).len();
+            Ok(fmi2OK)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn serialize_fmu_state<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    bytes: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
+    const F: &str = "fmi2SerializeFMUstate";
+    // SAFETY: contract of the caller.
+    unsafe {
+        with_instance::<M>(c, F, |inst| {
+            inst.enter(F)?;
+            let s = snapshot_ref::<M>(F, state)?;
+            let data = Instance::<M>::serialize(s);
+            if size < data.len() {
+                return Err(CallError::Invalid {
+                    function: F,
+                    message: format!(
+                        "buffer of {size} bytes is too small for {} bytes",
+                        data.len()
+                    ),
+                });
+            }
+            let out = slice_mut(bytes as *mut u8, data.len(), F, "serializedState")?;
+            out.copy_from_slice(&data);
+            Ok(fmi2OK)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn deserialize_fmu_state<M: Model>(
+    c: fmi2Component,
+    bytes: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    const F: &str = "fmi2DeSerializeFMUstate";
+    // SAFETY: contract of the caller.
+    unsafe {
+        with_instance::<M>(c, F, |inst| {
+            inst.enter(F)?;
+            if state.is_null() {
+                return Err(CallError::Null {
+                    function: F,
+                    argument: "FMUstate",
+                });
+            }
+            let data = slice(bytes as *const u8, size, F, "serializedState")?;
+            let snap = Instance::<M>::deserialize(data).map_err(|e| CallError::Invalid {
+                function: F,
+                message: e.to_string(),
+            })?;
+            let existing = *state as *mut Snapshot<M>;
+            if !existing.is_null() && (*existing).is_valid() {
+                *existing = snap;
+            } else {
+                *state = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
+            }
+            Ok(fmi2OK)
+        })
+    }
+}
+
+/// Functions this exporter does not provide (the model description says so): they check
+/// the instance and call sequence, then return `fmi2Error` with the reason.
+unsafe fn unsupported<M: Model>(
+    c: fmi2Component,
+    function: &'static str,
+    message: &'static str,
+) -> fmi2Status {
+    // SAFETY: contract of the caller.
+    unsafe {
+        with_instance::<M>(c, function, |inst| {
+            inst.enter(function)?;
+            Err(CallError::Unsupported { function, message })
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn get_directional_derivative<M: Model>(
+    c: fmi2Component,
+    _a: *const u32,
+    _na: usize,
+    _b: *const u32,
+    _nb: usize,
+    _dv: *const f64,
+    _ddv: *mut f64,
+) -> fmi2Status {
+    // SAFETY: contract of the caller.
+    unsafe {
+        unsupported::<M>(
+            c,
+            "fmi2GetDirectionalDerivative",
+            "not provided (providesDirectionalDerivative=\"false\")",
+        )
+    }
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn set_real_input_derivatives<M: Model>(
+    c: fmi2Component,
+    _vr: *const u32,
+    _n: usize,
+    _order: *const c_int,
+    _v: *const f64,
+) -> fmi2Status {
+    // SAFETY: contract of the caller.
+    unsafe {
+        unsupported::<M>(
+            c,
+            "fmi2SetRealInputDerivatives",
+            "inputs are not interpolated (canInterpolateInputs=\"false\")",
+        )
+    }
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn get_real_output_derivatives<M: Model>(
+    c: fmi2Component,
+    _vr: *const u32,
+    _n: usize,
+    _order: *const c_int,
+    _v: *mut f64,
+) -> fmi2Status {
+    // SAFETY: contract of the caller.
+    unsafe {
+        unsupported::<M>(
+            c,
+            "fmi2GetRealOutputDerivatives",
+            "output derivatives are not provided (maxOutputDerivativeOrder=\"0\")",
+        )
+    }
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn do_step<M: Model>(
+    c: fmi2Component,
+    t: f64,
+    h: f64,
+    _no_prior: fmi2Boolean,
+) -> fmi2Status {
+    // SAFETY: contract of the caller.
+    unsafe {
+        with_instance::<M>(c, "fmi2DoStep", |inst| {
+            inst.logger.call(|| {
+                format!("fmi2DoStep(currentCommunicationPoint={t}, communicationStepSize={h})")
+            });
+            inst.do_step(t, h)?;
+            Ok(fmi2OK)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn cancel_step<M: Model>(c: fmi2Component) -> fmi2Status {
+    // SAFETY: contract of the caller.
+    unsafe {
+        unsupported::<M>(
+            c,
+            "fmi2CancelStep",
+            "no asynchronous step is ever in progress",
+        )
+    }
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn get_status<M: Model>(
+    c: fmi2Component,
+    _kind: fmi2StatusKind,
+    _v: *mut fmi2Status,
+) -> fmi2Status {
+    // SAFETY: contract of the caller.
+    unsafe {
+        unsupported::<M>(
+            c,
+            "fmi2GetStatus",
+            "fmi2DoStep is synchronous: no pending status",
+        )
+    }
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn get_real_status<M: Model>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    v: *mut f64,
+) -> fmi2Status {
+    const F: &str = "fmi2GetRealStatus";
+    // SAFETY: contract of the caller.
+    unsafe {
+        with_instance::<M>(c, F, |inst| {
+            inst.enter(F)?;
+            if kind != fmi2LastSuccessfulTime {
+                return Err(CallError::Invalid {
+                    function: F,
+                    message: format!(
+                        "status kind {kind} is not a Real status (use fmi2LastSuccessfulTime)"
+                    ),
+                });
+            }
+            *slice_mut(v, 1, F, "value")?
+                .first_mut()
+                .expect("one element") = inst.last_successful_time();
+            Ok(fmi2OK)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn get_integer_status<M: Model>(
+    c: fmi2Component,
+    _kind: fmi2StatusKind,
+    _v: *mut c_int,
+) -> fmi2Status {
+    // SAFETY: contract of the caller.
+    unsafe { unsupported::<M>(c, "fmi2GetIntegerStatus", "there is no Integer status kind") }
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn get_boolean_status<M: Model>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    v: *mut fmi2Boolean,
+) -> fmi2Status {
+    const F: &str = "fmi2GetBooleanStatus";
+    // SAFETY: contract of the caller.
+    unsafe {
+        with_instance::<M>(c, F, |inst| {
+            inst.enter(F)?;
+            if kind != fmi2Terminated {
+                return Err(CallError::Invalid {
+                    function: F,
+                    message: format!(
+                        "status kind {kind} is not a Boolean status (use fmi2Terminated)"
+                    ),
+                });
+            }
+            // The slave never asks to end the simulation.
+            *slice_mut(v, 1, F, "value")?
+                .first_mut()
+                .expect("one element") = fmi2False;
+            Ok(fmi2OK)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn get_string_status<M: Model>(
+    c: fmi2Component,
+    _kind: fmi2StatusKind,
+    _v: *mut fmi2String,
+) -> fmi2Status {
+    // SAFETY: contract of the caller.
+    unsafe {
+        unsupported::<M>(
+            c,
+            "fmi2GetStringStatus",
+            "there is no String status kind (no asynchronous step)",
+        )
+    }
+}
+
+/// Generates the 34 unprefixed FMI 2.0 functions (common + Co-Simulation) for a model type.
+/// Put it once in the FMU's cdylib crate: `fmi2::export_fmu!(MyModel);`.
+#[macro_export]
+macro_rules! export_fmu {
+    ($M:ty) => {
+        #[allow(non_snake_case, clippy::missing_safety_doc)]
+        pub mod fmi2_exports {
+            use super::*;
+            use ::std::ffi::{c_char, c_int};
+            use $crate::types::*;
+            type M = $M;
+
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+                $crate::ffi::get_types_platform()
+            }
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi2GetVersion() -> *const c_char {
+                $crate::ffi::get_version()
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetDebugLogging(
+                c: fmi2Component,
+                on: fmi2Boolean,
+                n: usize,
+                cats: *const fmi2String,
+            ) -> fmi2Status {
+                unsafe { $crate::ffi::set_debug_logging::<M>(c, on, n, cats) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2Instantiate(
+                name: fmi2String,
+                ty: fmi2Type,
+                guid: fmi2String,
+                res: fmi2String,
+                f: *const fmi2CallbackFunctions,
+                vis: fmi2Boolean,
+                log: fmi2Boolean,
+            ) -> fmi2Component {
+                unsafe { $crate::ffi::instantiate::<M>(name, ty, guid, res, f, vis, log) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+                unsafe { $crate::ffi::free_instance::<M>(c) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetupExperiment(
+                c: fmi2Component,
+                td: fmi2Boolean,
+                tol: f64,
+                t0: f64,
+                sd: fmi2Boolean,
+                t1: f64,
+            ) -> fmi2Status {
+                unsafe { $crate::ffi::setup_experiment::<M>(c, td, tol, t0, sd, t1) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+                unsafe { $crate::ffi::enter_initialization_mode::<M>(c) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+                unsafe { $crate::ffi::exit_initialization_mode::<M>(c) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+                unsafe { $crate::ffi::terminate::<M>(c) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+                unsafe { $crate::ffi::reset::<M>(c) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetReal(
+                c: fmi2Component,
+                vr: *const u32,
+                n: usize,
+                v: *mut f64,
+            ) -> fmi2Status {
+                unsafe { $crate::ffi::get_real::<M>(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetInteger(
+                c: fmi2Component,
+                vr: *const u32,
+                n: usize,
+                v: *mut c_int,
+            ) -> fmi2Status {
+                unsafe { $crate::ffi::get_integer::<M>(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetBoolean(
+                c: fmi2Component,
+                vr: *const u32,
+                n: usize,
+                v: *mut c_int,
+            ) -> fmi2Status {
+                unsafe { $crate::ffi::get_boolean::<M>(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetString(
+                c: fmi2Component,
+                vr: *const u32,
+                n: usize,
+                v: *mut fmi2String,
+            ) -> fmi2Status {
+                unsafe { $crate::ffi::get_string::<M>(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetReal(
+                c: fmi2Component,
+                vr: *const u32,
+                n: usize,
+                v: *const f64,
+            ) -> fmi2Status {
+                unsafe { $crate::ffi::set_real::<M>(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetInteger(
+                c: fmi2Component,
+                vr: *const u32,
+                n: usize,
+                v: *const c_int,
+            ) -> fmi2Status {
+                unsafe { $crate::ffi::set_integer::<M>(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetBoolean(
+                c: fmi2Component,
+                vr: *const u32,
+                n: usize,
+                v: *const c_int,
+            ) -> fmi2Status {
+                unsafe { $crate::ffi::set_boolean::<M>(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetString(
+                c: fmi2Component,
+                vr: *const u32,
+                n: usize,
+                v: *const fmi2String,
+            ) -> fmi2Status {
+                unsafe { $crate::ffi::set_string::<M>(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetFMUstate(
+                c: fmi2Component,
+                s: *mut fmi2FMUstate,
+            ) -> fmi2Status {
+                unsafe { $crate::ffi::get_fmu_state::<M>(c, s) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetFMUstate(
+                c: fmi2Component,
+                s: fmi2FMUstate,
+            ) -> fmi2Status {
+                unsafe { $crate::ffi::set_fmu_state::<M>(c, s) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2FreeFMUstate(
+                c: fmi2Component,
+                s: *mut fmi2FMUstate,
+            ) -> fmi2Status {
+                unsafe { $crate::ffi::free_fmu_state::<M>(c, s) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+                c: fmi2Component,
+                s: fmi2FMUstate,
+                n: *mut usize,
+            ) -> fmi2Status {
+                unsafe { $crate::ffi::serialized_fmu_state_size::<M>(c, s, n) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SerializeFMUstate(
+                c: fmi2Component,
+                s: fmi2FMUstate,
+                b: *mut fmi2Byte,
+                n: usize,
+            ) -> fmi2Status {
+                unsafe { $crate::ffi::serialize_fmu_state::<M>(c, s, b, n) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+                c: fmi2Component,
+                b: *const fmi2Byte,
+                n: usize,
+                s: *mut fmi2FMUstate,
+            ) -> fmi2Status {
+                unsafe { $crate::ffi::deserialize_fmu_state::<M>(c, b, n, s) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+                c: fmi2Component,
+                a: *const u32,
+                na: usize,
+                b: *const u32,
+                nb: usize,
+                dv: *const f64,
+                ddv: *mut f64,
+            ) -> fmi2Status {
+                unsafe { $crate::ffi::get_directional_derivative::<M>(c, a, na, b, nb, dv, ddv) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+                c: fmi2Component,
+                vr: *const u32,
+                n: usize,
+                o: *const c_int,
+                v: *const f64,
+            ) -> fmi2Status {
+                unsafe { $crate::ffi::set_real_input_derivatives::<M>(c, vr, n, o, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+                c: fmi2Component,
+                vr: *const u32,
+                n: usize,
+                o: *const c_int,
+                v: *mut f64,
+            ) -> fmi2Status {
+                unsafe { $crate::ffi::get_real_output_derivatives::<M>(c, vr, n, o, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2DoStep(
+                c: fmi2Component,
+                t: f64,
+                h: f64,
+                np: fmi2Boolean,
+            ) -> fmi2Status {
+                unsafe { $crate::ffi::do_step::<M>(c, t, h, np) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+                unsafe { $crate::ffi::cancel_step::<M>(c) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                v: *mut fmi2Status,
+            ) -> fmi2Status {
+                unsafe { $crate::ffi::get_status::<M>(c, k, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetRealStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                v: *mut f64,
+            ) -> fmi2Status {
+                unsafe { $crate::ffi::get_real_status::<M>(c, k, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetIntegerStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                v: *mut c_int,
+            ) -> fmi2Status {
+                unsafe { $crate::ffi::get_integer_status::<M>(c, k, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetBooleanStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                v: *mut fmi2Boolean,
+            ) -> fmi2Status {
+                unsafe { $crate::ffi::get_boolean_status::<M>(c, k, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetStringStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                v: *mut fmi2String,
+            ) -> fmi2Status {
+                unsafe { $crate::ffi::get_string_status::<M>(c, k, v) }
+            }
+        }
+    };
+}

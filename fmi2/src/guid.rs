@@ -1,0 +1,46 @@
+//! The GUID is derived from the model's interface (identifier and every variable's name,
+//! type, value reference, causality, variability and unit), so it changes exactly when the
+//! interface does and is never typed by hand.
+
+use crate::model::Model;
+use crate::variables::Variable;
+
+fn fnv1a(seed: u64, data: &[u8]) -> u64 {
+    data.iter().fold(seed, |h, &b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
+    })
+}
+
+fn interface_text<M: Model>() -> String {
+    let mut s = format!("fmi2;{};{};", M::INFO.model_name, M::INFO.model_identifier);
+    let tables: [&[Variable]; 3] = [M::reals(), M::integers(), M::booleans()];
+    for table in tables {
+        for (vr, v) in table.iter().enumerate() {
+            s.push_str(&format!(
+                "{}:{}:{}:{}:{}:{};",
+                v.name,
+                v.kind.as_str(),
+                vr,
+                v.causality.as_str(),
+                v.variability.as_str(),
+                v.unit.unwrap_or("")
+            ));
+        }
+    }
+    s
+}
+
+/// The model's GUID in the usual `{8-4-4-4-12}` form.
+pub fn guid<M: Model>() -> String {
+    let text = interface_text::<M>();
+    let a = fnv1a(0xcbf2_9ce4_8422_2325, text.as_bytes());
+    let b = fnv1a(0x6c62_272e_07bb_0142, text.as_bytes());
+    format!(
+        "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",
+        a >> 32,
+        (a >> 16) & 0xffff,
+        a & 0xffff,
+        b >> 48,
+        b & 0xffff_ffff_ffff
+    )
+}

@@ -1,0 +1,536 @@
+//! One FMU instance: the call-sequence state machine of FMI 2.0 Co-Simulation (as a table),
+//! the variable values, time keeping, and FMU states. Everything here is safe Rust; the C
+//! boundary is in [`crate::ffi`].
+
+use crate::error::{CallError, ModelError, StateError};
+use crate::guid::guid;
+use crate::logger::Logger;
+use crate::model::{Context, Model};
+use crate::serial::{StateReader, StateWriter};
+use crate::variables::{Kind, SetPhase, Values, Variable};
+use std::path::PathBuf;
+
+/// The states of the FMI 2.0 Co-Simulation state machine (`fmi2StepInProgress` never occurs:
+/// `fmi2DoStep` is synchronous).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum State {
+    Instantiated = 1,
+    InitializationMode = 2,
+    StepComplete = 4,
+    StepFailed = 8,
+    StepCanceled = 16,
+    Terminated = 32,
+    Error = 64,
+}
+
+impl State {
+    pub fn name(self) -> &'static str {
+        match self {
+            State::Instantiated => "Instantiated",
+            State::InitializationMode => "InitializationMode",
+            State::StepComplete => "StepComplete",
+            State::StepFailed => "StepFailed",
+            State::StepCanceled => "StepCanceled",
+            State::Terminated => "Terminated",
+            State::Error => "Error",
+        }
+    }
+    fn from_code(code: u64) -> Option<State> {
+        [
+            State::Instantiated,
+            State::InitializationMode,
+            State::StepComplete,
+            State::StepFailed,
+            State::StepCanceled,
+            State::Terminated,
+            State::Error,
+        ]
+        .into_iter()
+        .find(|s| *s as u64 == code)
+    }
+}
+
+const INST: u32 = State::Instantiated as u32;
+const INIT: u32 = State::InitializationMode as u32;
+const DONE: u32 = State::StepComplete as u32;
+const FAIL: u32 = State::StepFailed as u32;
+const CANC: u32 = State::StepCanceled as u32;
+const TERM: u32 = State::Terminated as u32;
+const ERR: u32 = State::Error as u32;
+const LIVE: u32 = INST | INIT | DONE | FAIL | CANC | TERM | ERR;
+const READABLE: u32 = INIT | DONE | FAIL | CANC | TERM | ERR;
+const WRITABLE: u32 = INST | INIT | DONE;
+
+/// Which states each FMI function may be called in (FMI 2.0, section 4.2.4). The 34
+/// functions of the common and Co-Simulation API; `fmi2Instantiate`, `fmi2GetVersion` and
+/// `fmi2GetTypesPlatform` need no instance.
+pub static CALL_TABLE: &[(&str, u32)] = &[
+    ("fmi2GetTypesPlatform", u32::MAX),
+    ("fmi2GetVersion", u32::MAX),
+    ("fmi2SetDebugLogging", LIVE),
+    ("fmi2Instantiate", u32::MAX),
+    ("fmi2FreeInstance", LIVE),
+    ("fmi2SetupExperiment", INST),
+    ("fmi2EnterInitializationMode", INST),
+    ("fmi2ExitInitializationMode", INIT),
+    ("fmi2Terminate", DONE | FAIL | CANC),
+    ("fmi2Reset", LIVE),
+    ("fmi2GetReal", READABLE),
+    ("fmi2GetInteger", READABLE),
+    ("fmi2GetBoolean", READABLE),
+    ("fmi2GetString", READABLE),
+    ("fmi2SetReal", WRITABLE),
+    ("fmi2SetInteger", WRITABLE),
+    ("fmi2SetBoolean", WRITABLE),
+    ("fmi2SetString", WRITABLE),
+    ("fmi2GetFMUstate", LIVE),
+    ("fmi2SetFMUstate", LIVE),
+    ("fmi2FreeFMUstate", LIVE),
+    ("fmi2SerializedFMUstateSize", LIVE),
+    ("fmi2SerializeFMUstate", LIVE),
+    ("fmi2DeSerializeFMUstate", LIVE),
+    ("fmi2GetDirectionalDerivative", READABLE),
+    ("fmi2SetRealInputDerivatives", WRITABLE),
+    (
+        "fmi2GetRealOutputDerivatives",
+        DONE | FAIL | CANC | TERM | ERR,
+    ),
+    ("fmi2DoStep", DONE),
+    ("fmi2CancelStep", 0),
+    ("fmi2GetStatus", DONE | FAIL | CANC | TERM),
+    ("fmi2GetRealStatus", DONE | FAIL | CANC | TERM),
+    ("fmi2GetIntegerStatus", DONE | FAIL | CANC | TERM),
+    ("fmi2GetBooleanStatus", DONE | FAIL | CANC | TERM),
+    ("fmi2GetStringStatus", DONE | FAIL | CANC | TERM),
+];
+
+fn allowed(function: &str) -> u32 {
+    CALL_TABLE
+        .iter()
+        .find(|(f, _)| *f == function)
+        .map_or(0, |(_, m)| *m)
+}
+
+const SNAPSHOT_MAGIC: u64 = u64::from_le_bytes(*b"FMI2SNAP");
+const SERIAL_MAGIC: u64 = u64::from_le_bytes(*b"FMI2SER1");
+
+/// A saved FMU state (`fmi2FMUstate` points at one of these).
+#[derive(Clone)]
+#[repr(C)]
+pub struct Snapshot<M: Model> {
+    magic: u64,
+    state: State,
+    time: f64,
+    start_time: f64,
+    stop_time: Option<f64>,
+    values: Values,
+    model: M,
+}
+
+impl<M: Model> Snapshot<M> {
+    /// Whether a pointer cast to this type carries our magic (a best-effort check).
+    pub fn is_valid(&self) -> bool {
+        self.magic == SNAPSHOT_MAGIC
+    }
+}
+
+#[repr(C)]
+pub struct Instance<M: Model> {
+    magic: u64,
+    pub logger: Logger,
+    pub state: State,
+    time: f64,
+    start_time: f64,
+    stop_time: Option<f64>,
+    values: Values,
+    model: M,
+    resources: Option<PathBuf>,
+}
+
+const INSTANCE_MAGIC: u64 = u64::from_le_bytes(*b"FMI2INST");
+
+impl<M: Model> Instance<M> {
+    /// `fmi2Instantiate` after the pointer arguments were read: checks the type and GUID.
+    pub fn new(
+        logger: Logger,
+        co_simulation: bool,
+        guid_given: &str,
+        resources: Option<PathBuf>,
+    ) -> Result<Self, String> {
+        if !co_simulation {
+            return Err(format!(
+                "fmi2Instantiate: {} supports Co-Simulation only (fmuType must be fmi2CoSimulation)",
+                M::INFO.model_identifier
+            ));
+        }
+        let expected = guid::<M>();
+        if guid_given != expected {
+            return Err(format!(
+                "fmi2Instantiate: GUID '{guid_given}' does not match this binary's '{expected}' \
+                 (modelDescription.xml and binary from different builds?)"
+            ));
+        }
+        Ok(Instance {
+            magic: INSTANCE_MAGIC,
+            logger,
+            state: State::Instantiated,
+            time: 0.0,
+            start_time: 0.0,
+            stop_time: None,
+            values: Values::from_start(M::reals(), M::integers(), M::booleans()),
+            model: M::new(),
+            resources,
+        })
+    }
+
+    pub fn is_valid(&self) -> bool {
+        self.magic == INSTANCE_MAGIC
+    }
+
+    pub fn values(&self) -> &Values {
+        &self.values
+    }
+    pub fn model(&self) -> &M {
+        &self.model
+    }
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Checks the call sequence for `function`.
+    pub fn enter(&self, function: &'static str) -> Result<(), CallError> {
+        if allowed(function) & (self.state as u32) != 0 {
+            Ok(())
+        } else {
+            Err(CallError::IllegalState {
+                function,
+                state: self.state.name(),
+            })
+        }
+    }
+
+    /// What to do after an error: a model error that cannot be recovered moves to `Error`.
+    pub fn on_error(&mut self, e: &CallError) {
+        if let CallError::Model { error, .. } = e {
+            if !error.is_recoverable() {
+                self.state = State::Error;
+            }
+        }
+    }
+
+    pub fn setup_experiment(
+        &mut self,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> Result<(), CallError> {
+        const F: &str = "fmi2SetupExperiment";
+        self.enter(F)?;
+        if !start_time.is_finite() {
+            return Err(invalid(
+                F,
+                format!("startTime = {start_time} is not finite"),
+            ));
+        }
+        if let Some(stop) = stop_time {
+            if stop.is_nan() || stop < start_time {
+                return Err(invalid(
+                    F,
+                    format!("stopTime = {stop} is before startTime = {start_time}"),
+                ));
+            }
+        }
+        self.start_time = start_time;
+        self.time = start_time;
+        self.stop_time = stop_time;
+        Ok(())
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Result<(), CallError> {
+        self.enter("fmi2EnterInitializationMode")?;
+        self.state = State::InitializationMode;
+        Ok(())
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Result<(), CallError> {
+        const F: &str = "fmi2ExitInitializationMode";
+        self.enter(F)?;
+        self.check_real_finite(F, |v| v.causality == crate::Causality::Parameter)?;
+        let ctx = Context {
+            log: &self.logger,
+            resources: self.resources.as_deref(),
+        };
+        let mut model = M::new();
+        let mut values = self.values.clone();
+        model
+            .initialize(&mut values, self.start_time, &ctx)
+            .map_err(|error| CallError::Model { function: F, error })?;
+        self.model = model;
+        self.values = values;
+        self.state = State::StepComplete;
+        Ok(())
+    }
+
+    pub fn terminate(&mut self) -> Result<(), CallError> {
+        self.enter("fmi2Terminate")?;
+        self.state = State::Terminated;
+        Ok(())
+    }
+
+    pub fn reset(&mut self) -> Result<(), CallError> {
+        self.enter("fmi2Reset")?;
+        self.state = State::Instantiated;
+        self.time = 0.0;
+        self.start_time = 0.0;
+        self.stop_time = None;
+        self.values = Values::from_start(M::reals(), M::integers(), M::booleans());
+        self.model = M::new();
+        Ok(())
+    }
+
+    fn table(kind: Kind) -> &'static [Variable] {
+        match kind {
+            Kind::Real => M::reals(),
+            Kind::Integer => M::integers(),
+            Kind::Boolean => M::booleans(),
+        }
+    }
+
+    fn lookup(function: &'static str, kind: Kind, vr: u32) -> Result<&'static Variable, CallError> {
+        Self::table(kind)
+            .get(vr as usize)
+            .ok_or(CallError::UnknownVr {
+                function,
+                kind: kind.as_str(),
+                vr,
+            })
+    }
+
+    /// Reads values of one type; all references are checked before anything is written.
+    pub fn get<T: Copy>(
+        &self,
+        function: &'static str,
+        kind: Kind,
+        vrs: &[u32],
+        out: &mut [T],
+        column: impl Fn(&Values) -> &[T],
+    ) -> Result<(), CallError> {
+        self.enter(function)?;
+        for &vr in vrs {
+            Self::lookup(function, kind, vr)?;
+        }
+        let src = column(&self.values);
+        for (o, &vr) in out.iter_mut().zip(vrs) {
+            *o = src[vr as usize];
+        }
+        Ok(())
+    }
+
+    /// Writes values of one type; all references are checked first, so a bad one changes
+    /// nothing.
+    pub fn set<T: Copy>(
+        &mut self,
+        function: &'static str,
+        kind: Kind,
+        vrs: &[u32],
+        vals: &[T],
+        column: impl Fn(&mut Values) -> &mut [T],
+    ) -> Result<(), CallError> {
+        self.enter(function)?;
+        let phase = if self.state == State::StepComplete {
+            SetPhase::Running
+        } else {
+            SetPhase::BeforeInitialization
+        };
+        for &vr in vrs {
+            let v = Self::lookup(function, kind, vr)?;
+            if !v.settable(phase) {
+                return Err(CallError::NotSettable {
+                    function,
+                    name: v.name,
+                    causality: v.causality.as_str(),
+                    variability: v.variability.as_str(),
+                    when: match phase {
+                        SetPhase::Running => "after initialization",
+                        SetPhase::BeforeInitialization => "at all",
+                    },
+                });
+            }
+        }
+        let dst = column(&mut self.values);
+        for (&x, &vr) in vals.iter().zip(vrs) {
+            dst[vr as usize] = x;
+        }
+        Ok(())
+    }
+
+    fn check_real_finite(
+        &self,
+        function: &'static str,
+        which: impl Fn(&Variable) -> bool,
+    ) -> Result<(), CallError> {
+        for (v, &x) in M::reals().iter().zip(&self.values.reals) {
+            if which(v) && !x.is_finite() {
+                let error = if v.causality == crate::Causality::Input {
+                    ModelError::Input {
+                        name: v.name,
+                        value: x.to_string(),
+                        expected: "a finite number".into(),
+                    }
+                } else {
+                    ModelError::Parameter {
+                        name: v.name,
+                        value: x.to_string(),
+                        expected: "a finite number".into(),
+                    }
+                };
+                return Err(CallError::Model { function, error });
+            }
+        }
+        Ok(())
+    }
+
+    pub fn do_step(&mut self, current: f64, h: f64) -> Result<(), CallError> {
+        const F: &str = "fmi2DoStep";
+        self.enter(F)?;
+        if h.is_nan() || h <= 0.0 || h.is_infinite() {
+            return Err(invalid(
+                F,
+                format!("communicationStepSize = {h} must be finite and > 0"),
+            ));
+        }
+        let tol = 1e-9 * self.time.abs().max(1.0);
+        if !current.is_finite() || (current - self.time).abs() > tol {
+            return Err(invalid(
+                F,
+                format!(
+                    "currentCommunicationPoint = {current} does not match the FMU's time {} \
+                     (steps must follow each other without gaps)",
+                    self.time
+                ),
+            ));
+        }
+        if let Some(stop) = self.stop_time {
+            if current + h > stop + tol {
+                return Err(invalid(
+                    F,
+                    format!("step to {} goes beyond stopTime = {stop}", current + h),
+                ));
+            }
+        }
+        self.check_real_finite(F, |v| v.causality == crate::Causality::Input)?;
+        let ctx = Context {
+            log: &self.logger,
+            resources: self.resources.as_deref(),
+        };
+        match self.model.do_step(&mut self.values, self.time, h, &ctx) {
+            Ok(()) => {
+                self.time = current + h;
+                Ok(())
+            }
+            Err(error) => Err(CallError::Model { function: F, error }),
+        }
+    }
+
+    pub fn snapshot(&self) -> Snapshot<M> {
+        Snapshot {
+            magic: SNAPSHOT_MAGIC,
+            state: self.state,
+            time: self.time,
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            values: self.values.clone(),
+            model: self.model.clone(),
+        }
+    }
+
+    pub fn restore(&mut self, s: &Snapshot<M>) {
+        self.state = s.state;
+        self.time = s.time;
+        self.start_time = s.start_time;
+        self.stop_time = s.stop_time;
+        self.values.clone_from(&s.values);
+        self.model = s.model.clone();
+    }
+
+    /// Serializes a snapshot to bytes.
+    pub fn serialize(s: &Snapshot<M>) -> Vec<u8> {
+        let mut w = StateWriter::default();
+        w.u64(SERIAL_MAGIC);
+        w.bytes(guid::<M>().as_bytes());
+        w.u64(s.state as u64);
+        w.f64(s.time);
+        w.f64(s.start_time);
+        w.f64(s.stop_time.unwrap_or(f64::NAN));
+        w.f64s(&s.values.reals);
+        w.u64(s.values.integers.len() as u64);
+        s.values.integers.iter().for_each(|&i| w.i32(i));
+        w.u64(s.values.booleans.len() as u64);
+        s.values.booleans.iter().for_each(|&b| w.bool(b));
+        s.model.save(&mut w);
+        w.bytes
+    }
+
+    /// Reads bytes written by [`Instance::serialize`] of the same model.
+    pub fn deserialize(bytes: &[u8]) -> Result<Snapshot<M>, StateError> {
+        let mut r = StateReader::new(bytes);
+        if r.u64()? != SERIAL_MAGIC {
+            return Err(StateError::Malformed(
+                "not a serialized FMU state of this exporter".into(),
+            ));
+        }
+        let expected = guid::<M>();
+        let found = String::from_utf8_lossy(r.bytes()?).into_owned();
+        if found != expected {
+            return Err(StateError::WrongModel { expected, found });
+        }
+        let code = r.u64()?;
+        let state = State::from_code(code)
+            .ok_or_else(|| StateError::Malformed(format!("state code {code}")))?;
+        let time = r.f64()?;
+        let start_time = r.f64()?;
+        let stop = r.f64()?;
+        let mut values = Values::from_start(M::reals(), M::integers(), M::booleans());
+        r.f64s_into(&mut values.reals)?;
+        let ni = r.u64()?;
+        if ni != values.integers.len() as u64 {
+            return Err(StateError::Malformed(format!(
+                "expected {} integers, found {ni}",
+                values.integers.len()
+            )));
+        }
+        for i in values.integers.iter_mut() {
+            *i = r.i32()?;
+        }
+        let nb = r.u64()?;
+        if nb != values.booleans.len() as u64 {
+            return Err(StateError::Malformed(format!(
+                "expected {} booleans, found {nb}",
+                values.booleans.len()
+            )));
+        }
+        for b in values.booleans.iter_mut() {
+            *b = r.bool()?;
+        }
+        let mut model = M::new();
+        model.load(&mut r, &values)?;
+        r.finish()?;
+        Ok(Snapshot {
+            magic: SNAPSHOT_MAGIC,
+            state,
+            time,
+            start_time,
+            stop_time: (!stop.is_nan()).then_some(stop),
+            values,
+            model,
+        })
+    }
+
+    /// `fmi2GetRealStatus(fmi2LastSuccessfulTime)`.
+    pub fn last_successful_time(&self) -> f64 {
+        self.time
+    }
+}
+
+fn invalid(function: &'static str, message: String) -> CallError {
+    CallError::Invalid { function, message }
+}

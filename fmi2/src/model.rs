@@ -1,0 +1,71 @@
+//! What a model provides to the export layer: its variable tables, its physics, and the
+//! serialization of its internal state. Models never see a raw pointer.
+
+use crate::error::{ModelError, StateError};
+use crate::logger::Logger;
+use crate::serial::{StateReader, StateWriter};
+use crate::variables::{Values, Variable};
+use std::path::Path;
+
+/// `DefaultExperiment` of the model description.
+pub struct DefaultExperiment {
+    pub start_time: f64,
+    pub stop_time: f64,
+    pub step_size: f64,
+}
+
+/// Static facts about a model, written to the model description.
+pub struct ModelInfo {
+    pub model_name: &'static str,
+    pub model_identifier: &'static str,
+    pub description: &'static str,
+    pub author: &'static str,
+    pub version: &'static str,
+    pub copyright: &'static str,
+    pub license: &'static str,
+    pub default_experiment: DefaultExperiment,
+}
+
+/// What a model may use while it initialises or steps.
+pub struct Context<'a> {
+    pub log: &'a Logger,
+    /// The FMU's `resources/` folder, when the importer gave one.
+    pub resources: Option<&'a Path>,
+}
+
+/// A model that the export layer turns into an FMI 2.0 Co-Simulation FMU.
+pub trait Model: Clone + Send + 'static {
+    const INFO: ModelInfo;
+
+    fn reals() -> &'static [Variable];
+    fn integers() -> &'static [Variable];
+    fn booleans() -> &'static [Variable];
+
+    /// A new, not yet initialised model (state before `fmi2ExitInitializationMode`).
+    fn new() -> Self;
+
+    /// `fmi2ExitInitializationMode`: check every parameter (an error names the first
+    /// invalid one), set up the state at `start_time`, and write the outputs into `values`.
+    fn initialize(
+        &mut self,
+        values: &mut Values,
+        start_time: f64,
+        ctx: &Context,
+    ) -> Result<(), ModelError>;
+
+    /// `fmi2DoStep`: advance from `t` to `t + h` with the inputs in `values`, then write the
+    /// outputs into `values`. An `Input` error must leave the model unchanged.
+    fn do_step(
+        &mut self,
+        values: &mut Values,
+        t: f64,
+        h: f64,
+        ctx: &Context,
+    ) -> Result<(), ModelError>;
+
+    /// Writes the internal state (not the variable values, which the layer writes).
+    fn save(&self, w: &mut StateWriter);
+
+    /// Reads what [`Model::save`] wrote; `values` are already restored.
+    fn load(&mut self, r: &mut StateReader, values: &Values) -> Result<(), StateError>;
+}

@@ -1,0 +1,319 @@
+//! Each model variable is declared once, in a table of [`Variable`]s. The value reference is
+//! the position in the table of its type; the modelDescription.xml, start values, get/set
+//! dispatch, ModelStructure and the GUID are all derived from that one declaration.
+
+/// The FMI type of a variable. Value references are numbered per type.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    Real,
+    Integer,
+    Boolean,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Local,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Initial {
+    Exact,
+    Approx,
+    Calculated,
+}
+
+/// The start value of a variable, of its own type.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Start {
+    None,
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+}
+
+/// One model variable: everything the XML, the getters/setters and the checks need.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Variable {
+    pub name: &'static str,
+    pub kind: Kind,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub initial: Option<Initial>,
+    pub start: Start,
+    /// Unit name; must be one of [`crate::units::UNITS`].
+    pub unit: Option<&'static str>,
+    /// Display unit name; must be declared for `unit` in [`crate::units::UNITS`].
+    pub display_unit: Option<&'static str>,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    /// Description with unit, sign convention and (for parameters) the source tag.
+    pub description: &'static str,
+}
+
+impl Variable {
+    const fn base(name: &'static str, kind: Kind, description: &'static str) -> Self {
+        Variable {
+            name,
+            kind,
+            causality: Causality::Local,
+            variability: Variability::Continuous,
+            initial: None,
+            start: Start::None,
+            unit: None,
+            display_unit: None,
+            min: None,
+            max: None,
+            description,
+        }
+    }
+
+    /// A fixed real parameter with its default value.
+    pub const fn parameter(
+        name: &'static str,
+        start: f64,
+        unit: &'static str,
+        description: &'static str,
+    ) -> Self {
+        let mut v = Self::base(name, Kind::Real, description);
+        v.causality = Causality::Parameter;
+        v.variability = Variability::Fixed;
+        v.initial = Some(Initial::Exact);
+        v.start = Start::Real(start);
+        v.unit = Some(unit);
+        v
+    }
+
+    /// A continuous real input with its start value.
+    pub const fn input(
+        name: &'static str,
+        start: f64,
+        unit: &'static str,
+        description: &'static str,
+    ) -> Self {
+        let mut v = Self::base(name, Kind::Real, description);
+        v.causality = Causality::Input;
+        v.start = Start::Real(start);
+        v.unit = Some(unit);
+        v
+    }
+
+    /// A continuous real output, calculated at initialisation and after each step.
+    pub const fn output(name: &'static str, unit: &'static str, description: &'static str) -> Self {
+        let mut v = Self::base(name, Kind::Real, description);
+        v.causality = Causality::Output;
+        v.initial = Some(Initial::Calculated);
+        v.unit = Some(unit);
+        v
+    }
+
+    /// A fixed integer parameter.
+    pub const fn integer_parameter(
+        name: &'static str,
+        start: i32,
+        description: &'static str,
+    ) -> Self {
+        let mut v = Self::base(name, Kind::Integer, description);
+        v.causality = Causality::Parameter;
+        v.variability = Variability::Fixed;
+        v.initial = Some(Initial::Exact);
+        v.start = Start::Integer(start);
+        v
+    }
+
+    /// A discrete integer output.
+    pub const fn integer_output(name: &'static str, description: &'static str) -> Self {
+        let mut v = Self::base(name, Kind::Integer, description);
+        v.causality = Causality::Output;
+        v.variability = Variability::Discrete;
+        v.initial = Some(Initial::Calculated);
+        v
+    }
+
+    /// A fixed boolean parameter.
+    pub const fn boolean_parameter(
+        name: &'static str,
+        start: bool,
+        description: &'static str,
+    ) -> Self {
+        let mut v = Self::base(name, Kind::Boolean, description);
+        v.causality = Causality::Parameter;
+        v.variability = Variability::Fixed;
+        v.initial = Some(Initial::Exact);
+        v.start = Start::Boolean(start);
+        v
+    }
+
+    /// Declares the display unit (e.g. `rpm` for `rad/s`).
+    pub const fn display(mut self, display_unit: &'static str) -> Self {
+        self.display_unit = Some(display_unit);
+        self
+    }
+
+    /// Declares the admissible range (written as `min`/`max`; checked by the model).
+    pub const fn range(mut self, min: f64, max: f64) -> Self {
+        self.min = Some(min);
+        self.max = Some(max);
+        self
+    }
+
+    /// Makes a parameter tunable: it may be changed between steps.
+    pub const fn tunable(mut self) -> Self {
+        self.variability = Variability::Tunable;
+        self
+    }
+
+    /// May this variable be set in the given phase?
+    pub fn settable(&self, phase: SetPhase) -> bool {
+        match (self.causality, phase) {
+            (Causality::Input, _) => true,
+            (Causality::Parameter, SetPhase::BeforeInitialization) => true,
+            (Causality::Parameter, SetPhase::Running) => self.variability == Variability::Tunable,
+            _ => false,
+        }
+    }
+}
+
+/// When a setter is called: before `fmi2ExitInitializationMode` or between steps.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SetPhase {
+    BeforeInitialization,
+    Running,
+}
+
+impl Causality {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Causality::Parameter => "parameter",
+            Causality::CalculatedParameter => "calculatedParameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+            Causality::Local => "local",
+        }
+    }
+}
+
+impl Variability {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Variability::Constant => "constant",
+            Variability::Fixed => "fixed",
+            Variability::Tunable => "tunable",
+            Variability::Discrete => "discrete",
+            Variability::Continuous => "continuous",
+        }
+    }
+}
+
+impl Initial {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Initial::Exact => "exact",
+            Initial::Approx => "approx",
+            Initial::Calculated => "calculated",
+        }
+    }
+}
+
+impl Kind {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Kind::Real => "Real",
+            Kind::Integer => "Integer",
+            Kind::Boolean => "Boolean",
+        }
+    }
+}
+
+/// The current values of all variables of an instance, indexed by value reference.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Values {
+    pub reals: Vec<f64>,
+    pub integers: Vec<i32>,
+    pub booleans: Vec<bool>,
+}
+
+impl Values {
+    /// The start values of the three tables (outputs without start are 0 / false).
+    pub fn from_start(reals: &[Variable], integers: &[Variable], booleans: &[Variable]) -> Self {
+        Values {
+            reals: reals
+                .iter()
+                .map(|v| match v.start {
+                    Start::Real(x) => x,
+                    _ => 0.0,
+                })
+                .collect(),
+            integers: integers
+                .iter()
+                .map(|v| match v.start {
+                    Start::Integer(x) => x,
+                    _ => 0,
+                })
+                .collect(),
+            booleans: booleans
+                .iter()
+                .map(|v| matches!(v.start, Start::Boolean(true)))
+                .collect(),
+        }
+    }
+}
+
+/// Declares the variables of one FMI type once: an enum whose discriminant is the value
+/// reference, the table of [`Variable`]s in the same order, and indexing of
+/// [`Values`] by the enum.
+///
+/// ```ignore
+/// fmi2::variable_table! { real: pub enum R, pub static REALS {
+///     Rs => Variable::parameter("Rs", 0.12, "Ohm", "stator resistance [E]"),
+/// } }
+/// ```
+#[macro_export]
+macro_rules! variable_table {
+    (@index real, $E:ident) => { $crate::variable_table!(@impl $E, reals, f64); };
+    (@index integer, $E:ident) => { $crate::variable_table!(@impl $E, integers, i32); };
+    (@index boolean, $E:ident) => { $crate::variable_table!(@impl $E, booleans, bool); };
+    (@impl $E:ident, $field:ident, $t:ty) => {
+        impl ::core::ops::Index<$E> for $crate::Values {
+            type Output = $t;
+            #[inline]
+            fn index(&self, v: $E) -> &$t {
+                &self.$field[v as usize]
+            }
+        }
+        impl ::core::ops::IndexMut<$E> for $crate::Values {
+            #[inline]
+            fn index_mut(&mut self, v: $E) -> &mut $t {
+                &mut self.$field[v as usize]
+            }
+        }
+    };
+    ($kind:ident : $vis:vis enum $E:ident, $tvis:vis static $TABLE:ident {
+        $($(#[$meta:meta])* $V:ident => $spec:expr),* $(,)?
+    }) => {
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+        #[repr(u32)]
+        #[allow(non_camel_case_types)]
+        $vis enum $E { $($(#[$meta])* $V),* }
+        $tvis static $TABLE: &[$crate::Variable] = &[$($spec),*];
+        impl $E {
+            /// The value reference of this variable.
+            pub const fn vr(self) -> u32 { self as u32 }
+            /// The declaration of this variable.
+            pub fn spec(self) -> &'static $crate::Variable { &$TABLE[self as usize] }
+        }
+        $crate::variable_table!(@index $kind, $E);
+    };
+}

@@ -1,0 +1,480 @@
+//! The TractionMotor model behind the FMI layer: parameters checked and derived at
+//! initialisation, the exact machine propagation between DTC samples, and the outputs.
+//!
+//! Time keeping: DTC samples lie on the fixed grid `t₀ + k·T_s`. A communication step from
+//! `t` to `t + h` advances the machine exactly to each sample in between (full intervals
+//! with the cached propagator for `T_s`, partial ones with a fresh propagator), runs the
+//! controller there, and finally advances to `t + h`; so any `h`, multiple of `T_s` or not,
+//! is handled exactly and the remainder carries into the next step.
+
+use crate::dtc::{Dtc, DtcParams, Reference};
+use crate::frames::inverse_clarke;
+use crate::grid::Grid;
+use crate::inverter::{phase_voltages, vectors};
+use crate::machine::{MachineParams, Propagator};
+use crate::variables::{B, BOOLEANS, I, INTEGERS, R, REALS};
+use fmi2::{Context, ModelError, StateError, StateReader, StateWriter, Values, Variable};
+use num_complex::Complex64 as C;
+use std::f64::consts::PI;
+
+/// Derived, checked configuration (rebuilt from the parameters, never serialized).
+#[derive(Debug, Clone)]
+struct Config {
+    machine: MachineParams,
+    dtc: DtcParams,
+    vectors: [C; 8],
+    lumped: bool,
+    torque_mode: bool,
+    inertia: f64,
+    damping: f64,
+    grid: Grid,
+    /// Propagator over one full `T_s` for the speed `cached_omega`.
+    full: Propagator,
+    cached_omega: f64,
+}
+
+/// The dynamic state: everything needed to continue bit-identically.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct State {
+    psi_s: C,
+    psi_r: C,
+    i_s: C,
+    i_r: C,
+    t_e: f64,
+    omega: f64,
+    t0: f64,
+    t: f64,
+    next_sample: u64,
+    dtc: Dtc,
+}
+
+/// Integrals over one communication step.
+#[derive(Debug, Default, Clone, Copy)]
+struct Step {
+    e_dc: f64,
+    e_loss: f64,
+    e_mech: f64,
+    torque_impulse: f64,
+    angle: f64,
+}
+
+#[derive(Debug, Clone)]
+pub struct TractionMotor {
+    cfg: Option<Config>,
+    st: State,
+}
+
+fn positive(name: &'static str, x: f64) -> Result<f64, ModelError> {
+    if x > 0.0 {
+        Ok(x)
+    } else {
+        Err(ModelError::Parameter {
+            name,
+            value: x.to_string(),
+            expected: "a value > 0".into(),
+        })
+    }
+}
+
+fn in_range(name: &'static str, x: f64, lo: f64, hi: f64) -> Result<f64, ModelError> {
+    if (lo..=hi).contains(&x) {
+        Ok(x)
+    } else {
+        Err(ModelError::Parameter {
+            name,
+            value: x.to_string(),
+            expected: format!("a value in [{lo}, {hi}]"),
+        })
+    }
+}
+
+impl Config {
+    fn from_values(v: &Values) -> Result<Config, ModelError> {
+        let rs = positive("Rs", v[R::Rs])?;
+        let rr = positive("Rr", v[R::Rr])?;
+        let lls = positive("Lls", v[R::Lls])?;
+        let llr = positive("Llr", v[R::Llr])?;
+        let lm = positive("Lm", v[R::Lm])?;
+        let pole_pairs = v[I::n_p];
+        if !(1..=20).contains(&pole_pairs) {
+            return Err(ModelError::Parameter {
+                name: "n_p",
+                value: pole_pairs.to_string(),
+                expected: "an integer in [1, 20]".into(),
+            });
+        }
+        let machine = MachineParams {
+            rs,
+            rr,
+            ls: lm + lls,
+            lr: lm + llr,
+            lm,
+            pole_pairs: f64::from(pole_pairs),
+        };
+        let ts = in_range("Ts", v[R::Ts], 1e-8, 1e-3)?;
+        let psi_ref = positive("psi_ref", v[R::psi_ref])?;
+        let psi_band = in_range("psi_band", v[R::psi_band], f64::MIN_POSITIVE, 0.5 * psi_ref)?;
+        let dtc = DtcParams {
+            psi_ref,
+            psi_band,
+            torque_band: positive("T_band", v[R::T_band])?,
+            ts,
+            rs,
+            pole_pairs: machine.pole_pairs,
+            kp: in_range("Kp", v[R::Kp], 0.0, f64::MAX)?,
+            ki: in_range("Ki", v[R::Ki], 0.0, f64::MAX)?,
+            torque_max: positive("T_max", v[R::T_max])?,
+        };
+        let mode = v[I::control_mode];
+        if !(0..=1).contains(&mode) {
+            return Err(ModelError::Parameter {
+                name: "control_mode",
+                value: mode.to_string(),
+                expected: "0 (speed) or 1 (torque)".into(),
+            });
+        }
+        let n_grid = v[I::n_grid_motors];
+        if n_grid < 1 {
+            return Err(ModelError::Parameter {
+                name: "n_grid_motors",
+                value: n_grid.to_string(),
+                expected: "an integer >= 1".into(),
+            });
+        }
+        let grid = Grid {
+            eta_g: in_range("eta_g", v[R::eta_g], f64::MIN_POSITIVE, 1.0)?,
+            eta_m: in_range("eta_M", v[R::eta_M], f64::MIN_POSITIVE, 1.0)?,
+            eta_i: in_range("eta_i", v[R::eta_i], f64::MIN_POSITIVE, 1.0)?,
+            s_aux: in_range("S_aux", v[R::S_aux], 0.0, f64::MAX)?,
+            cos_phi_aux: in_range("cos_phi_aux", v[R::cos_phi_aux], 0.0, 1.0)?,
+            motors: f64::from(n_grid),
+        };
+        let omega = v[R::omega_m_start];
+        Ok(Config {
+            machine,
+            dtc,
+            vectors: vectors(positive("Vdc", v[R::Vdc])?),
+            lumped: v[B::lumped_mechanics],
+            torque_mode: mode == 1,
+            inertia: positive("J", v[R::J])?,
+            damping: in_range("D", v[R::D], 0.0, f64::MAX)?,
+            grid,
+            full: Propagator::new(&machine.system_matrix(omega), ts),
+            cached_omega: omega,
+        })
+    }
+
+    #[inline]
+    fn propagator(&mut self, omega: f64, tau: f64) -> Propagator {
+        if (tau - self.dtc.ts).abs() <= 1e-9 * self.dtc.ts {
+            if omega.to_bits() != self.cached_omega.to_bits() {
+                self.full = Propagator::new(&self.machine.system_matrix(omega), self.dtc.ts);
+                self.cached_omega = omega;
+            }
+            self.full
+        } else {
+            Propagator::new(&self.machine.system_matrix(omega), tau)
+        }
+    }
+}
+
+impl State {
+    fn new(t0: f64, omega: f64) -> State {
+        let z = C::new(0.0, 0.0);
+        State {
+            psi_s: z,
+            psi_r: z,
+            i_s: z,
+            i_r: z,
+            t_e: 0.0,
+            omega,
+            t0,
+            t: t0,
+            next_sample: 0,
+            dtc: Dtc::default(),
+        }
+    }
+
+    /// Advances the machine by `tau` with the present inverter vector (and, with lumped
+    /// mechanics, the rotor by Eq. (7)), accumulating the step integrals.
+    #[inline]
+    fn advance(&mut self, cfg: &mut Config, tau: f64, load: f64, acc: &mut Step) {
+        if tau <= 1e-9 * cfg.dtc.ts {
+            return;
+        }
+        let u = cfg.vectors[self.dtc.vector as usize];
+        let prop = cfg.propagator(self.omega, tau);
+        let [psi_s, psi_r] = prop.step([self.psi_s, self.psi_r], u);
+        let m = cfg.machine;
+        let (i_s, i_r) = m.currents(psi_s, psi_r);
+        let t_e = m.torque(psi_s, i_s);
+        // ∫ i_s dt = (u τ − Δψ_s)/R_s exactly, so the electrical energy is exact.
+        let q = (u * tau - (psi_s - self.psi_s)) / m.rs;
+        acc.e_dc += u.re * q.re + u.im * q.im;
+        acc.e_loss += 0.5
+            * tau
+            * (m.rs * (self.i_s.norm_sqr() + i_s.norm_sqr())
+                + m.rr * (self.i_r.norm_sqr() + i_r.norm_sqr()));
+        let torque_mean = 0.5 * (self.t_e + t_e);
+        acc.torque_impulse += tau * torque_mean;
+        acc.e_mech += tau * torque_mean * self.omega;
+        let cross = self.psi_s.re * psi_s.im - self.psi_s.im * psi_s.re;
+        let dot = self.psi_s.re * psi_s.re + self.psi_s.im * psi_s.im;
+        if dot != 0.0 || cross != 0.0 {
+            acc.angle += cross.atan2(dot);
+        }
+        (self.psi_s, self.psi_r, self.i_s, self.i_r, self.t_e) = (psi_s, psi_r, i_s, i_r, t_e);
+        if cfg.lumped {
+            self.omega += tau * (torque_mean - load - cfg.damping * self.omega) / cfg.inertia;
+        }
+    }
+
+    fn sample(&mut self, cfg: &Config, omega_ref: f64, torque_in: f64) {
+        let reference = if cfg.torque_mode {
+            Reference::Torque(torque_in)
+        } else {
+            Reference::Speed {
+                omega_ref,
+                omega_m: self.omega,
+            }
+        };
+        let u = cfg.vectors[self.dtc.vector as usize];
+        self.dtc.sample(&cfg.dtc, self.i_s, u, reference);
+    }
+}
+
+impl TractionMotor {
+    fn write_outputs(&self, v: &mut Values, step: Option<(f64, &Step)>) {
+        let cfg = self.cfg.as_ref().expect("initialised");
+        let st = &self.st;
+        let [a, b, c] = inverse_clarke(st.i_s);
+        (v[R::i_s_a], v[R::i_s_b], v[R::i_s_c]) = (a, b, c);
+        let [a, b, c] = inverse_clarke(st.i_r);
+        (v[R::i_r_a], v[R::i_r_b], v[R::i_r_c]) = (a, b, c);
+        let vdc = v[R::Vdc];
+        let [a, b, c] = phase_voltages(vdc, st.dtc.vector);
+        (v[R::u_s_a], v[R::u_s_b], v[R::u_s_c]) = (a, b, c);
+        v[R::T_e] = st.t_e;
+        v[R::T_ref] = st.dtc.torque_ref;
+        v[R::T_est] = st.dtc.torque_est;
+        v[R::psi_s] = st.psi_s.norm();
+        v[R::psi_s_est] = st.dtc.psi_est.norm();
+        v[R::psi_s_alpha] = st.psi_s.re;
+        v[R::psi_s_beta] = st.psi_s.im;
+        v[R::psi_r] = st.psi_r.norm();
+        v[R::omega_rotor] = st.omega;
+        let rotor_hz = cfg.machine.pole_pairs * st.omega / (2.0 * PI);
+        let (t_avg, f_s, p_mech, p_dc, p_loss) = match step {
+            Some((h, s)) => (
+                s.torque_impulse / h,
+                s.angle / (2.0 * PI * h),
+                s.e_mech / h,
+                s.e_dc / h,
+                s.e_loss / h,
+            ),
+            None => (st.t_e, rotor_hz, st.t_e * st.omega, 0.0, 0.0),
+        };
+        v[R::T_e_avg] = t_avg;
+        v[R::f_s] = f_s;
+        v[R::f_slip] = f_s - rotor_hz;
+        v[R::P_mech] = p_mech;
+        v[R::P_dc] = p_dc;
+        v[R::P_loss] = p_loss;
+        v[R::P_grid] = cfg.grid.catenary_power(p_mech);
+        v[I::vector] = i32::from(st.dtc.vector);
+        v[I::sector] = i32::from(st.dtc.sector);
+        v[I::torque_state] = i32::from(st.dtc.torque_state);
+        v[I::flux_state] = i32::from(st.dtc.flux_up);
+    }
+
+    /// Non-finite state is an error, never an output.
+    fn check_finite(&self) -> Result<(), ModelError> {
+        let st = &self.st;
+        let checks = [
+            (
+                "stator flux",
+                st.psi_s.re.is_finite() && st.psi_s.im.is_finite(),
+            ),
+            (
+                "rotor flux",
+                st.psi_r.re.is_finite() && st.psi_r.im.is_finite(),
+            ),
+            ("rotor speed", st.omega.is_finite()),
+            (
+                "flux estimate",
+                st.dtc.psi_est.re.is_finite() && st.dtc.psi_est.im.is_finite(),
+            ),
+        ];
+        match checks.iter().find(|(_, ok)| !ok) {
+            Some((what, _)) => Err(ModelError::Diverged { time: st.t, what }),
+            None => Ok(()),
+        }
+    }
+}
+
+impl fmi2::Model for TractionMotor {
+    const INFO: fmi2::ModelInfo = fmi2::ModelInfo {
+        model_name: "TractionMotor",
+        model_identifier: "TractionMotor",
+        description: "High-speed train traction motor: dq induction machine (Eqs. 4-7), two-level VSI (U0..U7, Eq. 8), direct torque control with speed PI (Eqs. 13-14), grid power (Eq. 12)",
+        author: "traction-drive-fmu contributors",
+        version: env!("CARGO_PKG_VERSION"),
+        copyright: "traction-drive-fmu contributors",
+        license: "MIT OR Apache-2.0",
+        default_experiment: fmi2::DefaultExperiment {
+            start_time: 0.0,
+            stop_time: 0.5,
+            step_size: 1e-4,
+        },
+    };
+
+    fn reals() -> &'static [Variable] {
+        REALS
+    }
+    fn integers() -> &'static [Variable] {
+        INTEGERS
+    }
+    fn booleans() -> &'static [Variable] {
+        BOOLEANS
+    }
+
+    fn new() -> Self {
+        TractionMotor {
+            cfg: None,
+            st: State::new(0.0, 0.0),
+        }
+    }
+
+    fn initialize(
+        &mut self,
+        v: &mut Values,
+        start_time: f64,
+        _ctx: &Context,
+    ) -> Result<(), ModelError> {
+        let cfg = Config::from_values(v)?;
+        let omega = if cfg.lumped {
+            v[R::omega_m_start]
+        } else {
+            v[R::omega_m]
+        };
+        self.st = State::new(start_time, omega);
+        self.cfg = Some(cfg);
+        self.write_outputs(v, None);
+        Ok(())
+    }
+
+    fn do_step(
+        &mut self,
+        v: &mut Values,
+        t: f64,
+        h: f64,
+        _ctx: &Context,
+    ) -> Result<(), ModelError> {
+        let cfg = self.cfg.as_mut().expect("initialised before stepping");
+        let st = &mut self.st;
+        if !cfg.lumped {
+            st.omega = v[R::omega_m];
+        }
+        let (omega_ref, torque_in, load) = (v[R::omega_ref], v[R::T_ref_in], v[R::T_load]);
+        let ts = cfg.dtc.ts;
+        let t_end = t + h;
+        let mut acc = Step::default();
+        loop {
+            let t_sample = st.t0 + st.next_sample as f64 * ts;
+            if t_sample > t_end + 1e-9 * ts {
+                st.advance(cfg, t_end - st.t, load, &mut acc);
+                st.t = t_end;
+                break;
+            }
+            st.advance(cfg, t_sample - st.t, load, &mut acc);
+            st.t = t_sample;
+            st.sample(cfg, omega_ref, torque_in);
+            st.next_sample += 1;
+        }
+        self.check_finite()?;
+        self.write_outputs(v, Some((h, &acc)));
+        Ok(())
+    }
+
+    fn save(&self, w: &mut StateWriter) {
+        w.bool(self.cfg.is_some());
+        let st = &self.st;
+        let d = &st.dtc;
+        for c in [st.psi_s, st.psi_r, st.i_s, st.i_r, d.psi_est, d.i_prev] {
+            w.f64(c.re);
+            w.f64(c.im);
+        }
+        for x in [
+            st.t_e,
+            st.omega,
+            st.t0,
+            st.t,
+            d.integral,
+            d.torque_est,
+            d.torque_ref,
+        ] {
+            w.f64(x);
+        }
+        w.u64(st.next_sample);
+        w.u64(d.samples);
+        w.bool(d.flux_up);
+        w.i32(i32::from(d.torque_state));
+        w.i32(i32::from(d.vector));
+        w.i32(i32::from(d.sector));
+    }
+
+    fn load(&mut self, r: &mut StateReader, v: &Values) -> Result<(), StateError> {
+        let initialised = r.bool()?;
+        let mut c = [C::new(0.0, 0.0); 6];
+        for x in c.iter_mut() {
+            *x = C::new(r.f64()?, r.f64()?);
+        }
+        let mut f = [0.0; 7];
+        for x in f.iter_mut() {
+            *x = r.f64()?;
+        }
+        let next_sample = r.u64()?;
+        let samples = r.u64()?;
+        let flux_up = r.bool()?;
+        let small = |x: i32, lo: i32, hi: i32, what: &str| {
+            if (lo..=hi).contains(&x) {
+                Ok(x)
+            } else {
+                Err(StateError::Malformed(format!("{what} = {x}")))
+            }
+        };
+        let torque_state = small(r.i32()?, -1, 1, "torque state")? as i8;
+        let vector = small(r.i32()?, 0, 7, "inverter vector")? as u8;
+        let sector = small(r.i32()?, 1, 6, "sector")? as u8;
+        self.cfg = if initialised {
+            Some(Config::from_values(v).map_err(|e| StateError::Malformed(e.to_string()))?)
+        } else {
+            None
+        };
+        let dtc = Dtc {
+            psi_est: c[4],
+            i_prev: c[5],
+            flux_up,
+            torque_state,
+            vector,
+            sector,
+            integral: f[4],
+            torque_est: f[5],
+            torque_ref: f[6],
+            samples,
+        };
+        self.st = State {
+            psi_s: c[0],
+            psi_r: c[1],
+            i_s: c[2],
+            i_r: c[3],
+            t_e: f[0],
+            omega: f[1],
+            t0: f[2],
+            t: f[3],
+            next_sample,
+            dtc,
+        };
+        Ok(())
+    }
+}

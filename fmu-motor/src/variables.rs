@@ -1,0 +1,79 @@
+//! The one declaration of every TractionMotor variable. Value references are the positions
+//! in these tables; the model description, documentation and GUID are generated from them.
+//! Source tags (parameters.md): [P] the paper, [S] a published source, [M] commonly quoted,
+//! [E] engineering estimate or derived.
+
+use fmi2::Variable as V;
+
+fmi2::variable_table! { real: pub enum R, pub static REALS {
+    // ---- machine (T-equivalent circuit, per phase, power-invariant frame) ----
+    Rs => V::parameter("Rs", 0.12, "Ohm", "Stator resistance per phase, Ohm. [E] typical for a 300 kW traction motor (0.10-0.15 changes little)").display("mOhm"),
+    Rr => V::parameter("Rr", 0.166, "Ohm", "Rotor resistance per phase referred to the stator, Ohm. [E] from the 2 Hz rated slip of a 300 kW, 2000 V, 140 Hz, 4140 rpm MT205-class nameplate [M]").display("mOhm"),
+    Lls => V::parameter("Lls", 1.2e-3, "H", "Stator leakage inductance, H (Ls = Lm + Lls). [E] from the 1400 A start-up peak = psi/(sigma*Ls)").display("mH"),
+    Llr => V::parameter("Llr", 1.2e-3, "H", "Rotor leakage inductance referred to the stator, H (Lr = Lm + Llr). [E] as Lls").display("mH"),
+    Lm => V::parameter("Lm", 32.5e-3, "H", "Magnetising (mutual) inductance, H. [E] from 72 A no-load and 200 A / 185 A stator / rotor RMS at 2500 N.m").display("mH"),
+    J => V::parameter("J", 2.5, "kg.m2", "Rotor inertia, kg.m2; used only with lumped_mechanics (the vehicle FMU owns the rotor inertia otherwise). [E] 1.5-4"),
+    D => V::parameter("D", 0.0, "N.m.s/rad", "Viscous damping of the rotor, Eq. (7), N.m.s/rad; lumped_mechanics only. [E]"),
+    omega_m_start => V::parameter("omega_m_start", 0.0, "rad/s", "Initial rotor speed for lumped_mechanics, rad/s, positive = forward. [E]").display("rpm"),
+    // ---- inverter ----
+    Vdc => V::parameter("Vdc", 3000.0, "V", "DC-link voltage of the two-level inverter, V. [S] CRH2 converter description (2600-3000 V)").display("kV"),
+    // ---- direct torque control ----
+    psi_ref => V::parameter("psi_ref", 4.2, "Wb", "Stator flux reference as power-invariant alpha-beta magnitude, Wb (= sqrt(3) x per-phase RMS, 2.425 Wb). [E] gives the 72 A no-load current psi/Ls"),
+    psi_band => V::parameter("psi_band", 0.02, "Wb", "Half width of the two-level flux hysteresis band, Wb. [M] Simscape DTC default"),
+    T_band => V::parameter("T_band", 150.0, "N.m", "Half width of the three-level torque hysteresis band, N.m. [E] reproduces the +-150 N.m ripple of Fig. 8"),
+    Ts => V::parameter("Ts", 20e-6, "s", "DTC sample time (flux/torque estimation, comparators, switching table, speed PI), s. [E] 50 us and above inflate the cruise rotor current beyond 13 A").display("us"),
+    Kp => V::parameter("Kp", 900.0, "N.m.s/rad", "Proportional gain of the speed PI, N.m per rad/s. [E]"),
+    Ki => V::parameter("Ki", 450.0, "N.m/rad", "Integral gain of the speed PI, N.m per rad. [E]"),
+    T_max => V::parameter("T_max", 2500.0, "N.m", "Clamp of the torque reference (both directions), N.m. [E] the paper's +-2500 N.m plateaus").display("kN.m"),
+    // ---- grid side, Eq. (12) and Table 3 ----
+    eta_g => V::parameter("eta_g", 0.95, "1", "Traction drive system efficiency eta_g of Eq. (12). [P] Table 3"),
+    eta_M => V::parameter("eta_M", 0.94, "1", "Traction motor efficiency eta_M of Eq. (12). [P] Table 3"),
+    eta_i => V::parameter("eta_i", 0.96, "1", "Power electronics conversion efficiency eta_i of Eq. (12). [P] Table 3"),
+    S_aux => V::parameter("S_aux", 1.576e6, "VA", "Auxiliary inverter capacity S_aux of Eq. (12), VA (4 x 394 kVA). [P] Table 3").display("kVA"),
+    cos_phi_aux => V::parameter("cos_phi_aux", 0.87, "1", "Auxiliary inverter power factor of Eq. (12). [P] Table 3"),
+    // ---- inputs ----
+    omega_m => V::input("omega_m", 0.0, "rad/s", "Rotor mechanical angular velocity from the mechanics (vehicle FMU), rad/s, positive = forward; ignored with lumped_mechanics").display("rpm"),
+    omega_ref => V::input("omega_ref", 0.0, "rad/s", "Rotor speed reference of the speed PI, rad/s, positive = forward (paper: 153 rad/s traction, 60 rad/s braking)").display("rpm"),
+    T_ref_in => V::input("T_ref_in", 0.0, "N.m", "Torque reference in torque-control mode (control_mode = 1), N.m, positive = motoring; clamped to +-T_max"),
+    T_load => V::input("T_load", 0.0, "N.m", "Load torque T_m of Eq. (7) on the rotor, N.m, positive = braking the forward motion; lumped_mechanics only"),
+    // ---- outputs ----
+    T_e => V::output("T_e", "N.m", "Electromagnetic (air-gap) torque of the machine, Eq. (6), at the communication point, N.m, positive = motoring (accelerates forward rotation)"),
+    T_e_avg => V::output("T_e_avg", "N.m", "Electromagnetic torque averaged over the last communication step (impulse-preserving coupling), N.m, positive = motoring"),
+    T_ref => V::output("T_ref", "N.m", "Torque reference of the DTC (speed PI output or clamped T_ref_in) at the last sample, N.m"),
+    T_est => V::output("T_est", "N.m", "DTC torque estimate, Eq. (14), at the last sample, N.m"),
+    psi_s => V::output("psi_s", "Wb", "Stator flux linkage magnitude of the machine, power-invariant alpha-beta, Wb"),
+    psi_s_est => V::output("psi_s_est", "Wb", "DTC stator flux estimate magnitude, Eq. (13), Wb"),
+    psi_s_alpha => V::output("psi_s_alpha", "Wb", "Stator flux linkage, alpha component (stator frame, alpha = phase a axis), Wb"),
+    psi_s_beta => V::output("psi_s_beta", "Wb", "Stator flux linkage, beta component, Wb"),
+    psi_r => V::output("psi_r", "Wb", "Rotor flux linkage magnitude referred to the stator, Wb"),
+    i_s_a => V::output("i_s_a", "A", "Stator current of phase a, A, positive into the machine"),
+    i_s_b => V::output("i_s_b", "A", "Stator current of phase b, A, positive into the machine"),
+    i_s_c => V::output("i_s_c", "A", "Stator current of phase c, A, positive into the machine"),
+    i_r_a => V::output("i_r_a", "A", "Rotor current of phase a, referred to the stator and expressed in stator coordinates, A"),
+    i_r_b => V::output("i_r_b", "A", "Rotor current of phase b, referred to the stator and expressed in stator coordinates, A"),
+    i_r_c => V::output("i_r_c", "A", "Rotor current of phase c, referred to the stator and expressed in stator coordinates, A"),
+    u_s_a => V::output("u_s_a", "V", "Stator phase-to-neutral voltage of phase a from the inverter state at the communication point, V"),
+    u_s_b => V::output("u_s_b", "V", "Stator phase-to-neutral voltage of phase b, V"),
+    u_s_c => V::output("u_s_c", "V", "Stator phase-to-neutral voltage of phase c, V"),
+    omega_rotor => V::output("omega_rotor", "rad/s", "Rotor speed the motor ran at: omega_m, or the integrated speed with lumped_mechanics, rad/s").display("rpm"),
+    f_s => V::output("f_s", "Hz", "Stator (flux) frequency averaged over the last communication step, Hz, positive = forward rotating field"),
+    f_slip => V::output("f_slip", "Hz", "Slip frequency f_s - n_p*omega_rotor/(2 pi), Hz, positive when motoring"),
+    P_mech => V::output("P_mech", "W", "Mechanical (air-gap) power T_e*omega averaged over the last step, W, positive = motoring").display("kW"),
+    P_dc => V::output("P_dc", "W", "Electrical power into the machine u.i (= inverter DC-side power for a lossless inverter) averaged over the last step, W, positive = motoring").display("kW"),
+    P_loss => V::output("P_loss", "W", "Stator and rotor copper losses averaged over the last step, W").display("kW"),
+    P_grid => V::output("P_grid", "W", "Catenary power by Eq. (12) for n_grid_motors motors like this one plus the auxiliary load, W, positive = drawn (P_F), negative = fed back (-P_B)").display("kW"),
+} }
+
+fmi2::variable_table! { integer: pub enum I, pub static INTEGERS {
+    n_p => V::integer_parameter("n_p", 2, "Number of pole pairs. [P] 49 Hz stator = 2 x 24.5 Hz pinion rotation"),
+    control_mode => V::integer_parameter("control_mode", 0, "0 = speed control (speed PI on omega_ref - omega_m gives T_ref; [P] the paper's mode), 1 = torque control (T_ref = T_ref_in)"),
+    n_grid_motors => V::integer_parameter("n_grid_motors", 16, "Number of motors in Eq. (12): the '16' read as 4 motor cars x 4 motors of an 8-car train, applied to braking too. [P]/[E]"),
+    vector => V::integer_output("vector", "Inverter voltage vector applied at the communication point: 0..7 for U0..U7"),
+    sector => V::integer_output("sector", "Sector 1..6 of the estimated stator flux (sector 1 = [-30 deg, 30 deg))"),
+    torque_state => V::integer_output("torque_state", "Torque comparator output: 1 increase, 0 hold, -1 decrease"),
+    flux_state => V::integer_output("flux_state", "Flux comparator output: 1 increase, 0 decrease"),
+} }
+
+fmi2::variable_table! { boolean: pub enum B, pub static BOOLEANS {
+    lumped_mechanics => V::boolean_parameter("lumped_mechanics", false, "true: integrate Eq. (7) with J, D and T_load inside the FMU (stand-alone start-up); false: take omega_m from outside (coupled to the vehicle FMU; [P] the paper's set-up)"),
+} }

@@ -1,0 +1,309 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="TractionMotor" guid="{a8a7b4c0-537e-4980-b056-181498cf33d1}" description="High-speed train traction motor: dq induction machine (Eqs. 4-7), two-level VSI (U0..U7, Eq. 8), direct torque control with speed PI (Eqs. 13-14), grid power (Eq. 12)" author="traction-drive-fmu contributors" version="0.1.0" copyright="traction-drive-fmu contributors" license="MIT OR Apache-2.0" generationTool="fmi2 export layer (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="TractionMotor" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+      <DisplayUnit name="%" factor="100.0" offset="0.0"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+      <DisplayUnit name="ms" factor="1000.0" offset="0.0"/>
+      <DisplayUnit name="us" factor="1000000.0" offset="0.0"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="kN.m" factor="0.001" offset="0.0"/>
+    </Unit>
+    <Unit name="N.m/rad">
+      <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+    </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="rpm" factor="9.549296585513721" offset="0.0"/>
+    </Unit>
+    <Unit name="A">
+      <BaseUnit A="1"/>
+      <DisplayUnit name="kA" factor="0.001" offset="0.0"/>
+    </Unit>
+    <Unit name="V">
+      <BaseUnit kg="1" m="2" s="-3" A="-1"/>
+      <DisplayUnit name="kV" factor="0.001" offset="0.0"/>
+    </Unit>
+    <Unit name="Ohm">
+      <BaseUnit kg="1" m="2" s="-3" A="-2"/>
+      <DisplayUnit name="mOhm" factor="1000.0" offset="0.0"/>
+    </Unit>
+    <Unit name="H">
+      <BaseUnit kg="1" m="2" s="-2" A="-2"/>
+      <DisplayUnit name="mH" factor="1000.0" offset="0.0"/>
+    </Unit>
+    <Unit name="Wb">
+      <BaseUnit kg="1" m="2" s="-2" A="-1"/>
+    </Unit>
+    <Unit name="W">
+      <BaseUnit kg="1" m="2" s="-3"/>
+      <DisplayUnit name="kW" factor="0.001" offset="0.0"/>
+      <DisplayUnit name="MW" factor="1e-6" offset="0.0"/>
+    </Unit>
+    <Unit name="VA">
+      <BaseUnit kg="1" m="2" s="-3"/>
+      <DisplayUnit name="kVA" factor="0.001" offset="0.0"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Errors: invalid arguments, call sequence, parameters, inputs, divergence"/>
+    <Category name="logStatusWarning" description="Warnings: questionable but admissible values"/>
+    <Category name="logCalls" description="Every FMI function call with its arguments"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="0.5" stepSize="0.0001"/>
+  <ModelVariables>
+    <ScalarVariable name="Rs" valueReference="0" description="Stator resistance per phase, Ohm. [E] typical for a 300 kW traction motor (0.10-0.15 changes little)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Ohm" displayUnit="mOhm" start="0.12"/>
+    </ScalarVariable>
+    <ScalarVariable name="Rr" valueReference="1" description="Rotor resistance per phase referred to the stator, Ohm. [E] from the 2 Hz rated slip of a 300 kW, 2000 V, 140 Hz, 4140 rpm MT205-class nameplate [M]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Ohm" displayUnit="mOhm" start="0.166"/>
+    </ScalarVariable>
+    <ScalarVariable name="Lls" valueReference="2" description="Stator leakage inductance, H (Ls = Lm + Lls). [E] from the 1400 A start-up peak = psi/(sigma*Ls)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="H" displayUnit="mH" start="0.0012"/>
+    </ScalarVariable>
+    <ScalarVariable name="Llr" valueReference="3" description="Rotor leakage inductance referred to the stator, H (Lr = Lm + Llr). [E] as Lls" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="H" displayUnit="mH" start="0.0012"/>
+    </ScalarVariable>
+    <ScalarVariable name="Lm" valueReference="4" description="Magnetising (mutual) inductance, H. [E] from 72 A no-load and 200 A / 185 A stator / rotor RMS at 2500 N.m" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="H" displayUnit="mH" start="0.0325"/>
+    </ScalarVariable>
+    <ScalarVariable name="J" valueReference="5" description="Rotor inertia, kg.m2; used only with lumped_mechanics (the vehicle FMU owns the rotor inertia otherwise). [E] 1.5-4" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="2.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="D" valueReference="6" description="Viscous damping of the rotor, Eq. (7), N.m.s/rad; lumped_mechanics only. [E]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_m_start" valueReference="7" description="Initial rotor speed for lumped_mechanics, rad/s, positive = forward. [E]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Vdc" valueReference="8" description="DC-link voltage of the two-level inverter, V. [S] CRH2 converter description (2600-3000 V)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="V" displayUnit="kV" start="3000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi_ref" valueReference="9" description="Stator flux reference as power-invariant alpha-beta magnitude, Wb (= sqrt(3) x per-phase RMS, 2.425 Wb). [E] gives the 72 A no-load current psi/Ls" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Wb" start="4.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi_band" valueReference="10" description="Half width of the two-level flux hysteresis band, Wb. [M] Simscape DTC default" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Wb" start="0.02"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_band" valueReference="11" description="Half width of the three-level torque hysteresis band, N.m. [E] reproduces the +-150 N.m ripple of Fig. 8" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" start="150.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Ts" valueReference="12" description="DTC sample time (flux/torque estimation, comparators, switching table, speed PI), s. [E] 50 us and above inflate the cruise rotor current beyond 13 A" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" displayUnit="us" start="2e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="Kp" valueReference="13" description="Proportional gain of the speed PI, N.m per rad/s. [E]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" start="900.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Ki" valueReference="14" description="Integral gain of the speed PI, N.m per rad. [E]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" start="450.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_max" valueReference="15" description="Clamp of the torque reference (both directions), N.m. [E] the paper&apos;s +-2500 N.m plateaus" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" displayUnit="kN.m" start="2500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="eta_g" valueReference="16" description="Traction drive system efficiency eta_g of Eq. (12). [P] Table 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.95"/>
+    </ScalarVariable>
+    <ScalarVariable name="eta_M" valueReference="17" description="Traction motor efficiency eta_M of Eq. (12). [P] Table 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.94"/>
+    </ScalarVariable>
+    <ScalarVariable name="eta_i" valueReference="18" description="Power electronics conversion efficiency eta_i of Eq. (12). [P] Table 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.96"/>
+    </ScalarVariable>
+    <ScalarVariable name="S_aux" valueReference="19" description="Auxiliary inverter capacity S_aux of Eq. (12), VA (4 x 394 kVA). [P] Table 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="VA" displayUnit="kVA" start="1576000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cos_phi_aux" valueReference="20" description="Auxiliary inverter power factor of Eq. (12). [P] Table 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.87"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_m" valueReference="21" description="Rotor mechanical angular velocity from the mechanics (vehicle FMU), rad/s, positive = forward; ignored with lumped_mechanics" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="rpm" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_ref" valueReference="22" description="Rotor speed reference of the speed PI, rad/s, positive = forward (paper: 153 rad/s traction, 60 rad/s braking)" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="rpm" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_ref_in" valueReference="23" description="Torque reference in torque-control mode (control_mode = 1), N.m, positive = motoring; clamped to +-T_max" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_load" valueReference="24" description="Load torque T_m of Eq. (7) on the rotor, N.m, positive = braking the forward motion; lumped_mechanics only" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_e" valueReference="25" description="Electromagnetic (air-gap) torque of the machine, Eq. (6), at the communication point, N.m, positive = motoring (accelerates forward rotation)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_e_avg" valueReference="26" description="Electromagnetic torque averaged over the last communication step (impulse-preserving coupling), N.m, positive = motoring" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_ref" valueReference="27" description="Torque reference of the DTC (speed PI output or clamped T_ref_in) at the last sample, N.m" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_est" valueReference="28" description="DTC torque estimate, Eq. (14), at the last sample, N.m" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi_s" valueReference="29" description="Stator flux linkage magnitude of the machine, power-invariant alpha-beta, Wb" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Wb"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi_s_est" valueReference="30" description="DTC stator flux estimate magnitude, Eq. (13), Wb" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Wb"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi_s_alpha" valueReference="31" description="Stator flux linkage, alpha component (stator frame, alpha = phase a axis), Wb" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Wb"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi_s_beta" valueReference="32" description="Stator flux linkage, beta component, Wb" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Wb"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi_r" valueReference="33" description="Rotor flux linkage magnitude referred to the stator, Wb" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Wb"/>
+    </ScalarVariable>
+    <ScalarVariable name="i_s_a" valueReference="34" description="Stator current of phase a, A, positive into the machine" causality="output" variability="continuous" initial="calculated">
+      <Real unit="A"/>
+    </ScalarVariable>
+    <ScalarVariable name="i_s_b" valueReference="35" description="Stator current of phase b, A, positive into the machine" causality="output" variability="continuous" initial="calculated">
+      <Real unit="A"/>
+    </ScalarVariable>
+    <ScalarVariable name="i_s_c" valueReference="36" description="Stator current of phase c, A, positive into the machine" causality="output" variability="continuous" initial="calculated">
+      <Real unit="A"/>
+    </ScalarVariable>
+    <ScalarVariable name="i_r_a" valueReference="37" description="Rotor current of phase a, referred to the stator and expressed in stator coordinates, A" causality="output" variability="continuous" initial="calculated">
+      <Real unit="A"/>
+    </ScalarVariable>
+    <ScalarVariable name="i_r_b" valueReference="38" description="Rotor current of phase b, referred to the stator and expressed in stator coordinates, A" causality="output" variability="continuous" initial="calculated">
+      <Real unit="A"/>
+    </ScalarVariable>
+    <ScalarVariable name="i_r_c" valueReference="39" description="Rotor current of phase c, referred to the stator and expressed in stator coordinates, A" causality="output" variability="continuous" initial="calculated">
+      <Real unit="A"/>
+    </ScalarVariable>
+    <ScalarVariable name="u_s_a" valueReference="40" description="Stator phase-to-neutral voltage of phase a from the inverter state at the communication point, V" causality="output" variability="continuous" initial="calculated">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <ScalarVariable name="u_s_b" valueReference="41" description="Stator phase-to-neutral voltage of phase b, V" causality="output" variability="continuous" initial="calculated">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <ScalarVariable name="u_s_c" valueReference="42" description="Stator phase-to-neutral voltage of phase c, V" causality="output" variability="continuous" initial="calculated">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_rotor" valueReference="43" description="Rotor speed the motor ran at: omega_m, or the integrated speed with lumped_mechanics, rad/s" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_s" valueReference="44" description="Stator (flux) frequency averaged over the last communication step, Hz, positive = forward rotating field" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_slip" valueReference="45" description="Slip frequency f_s - n_p*omega_rotor/(2 pi), Hz, positive when motoring" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="P_mech" valueReference="46" description="Mechanical (air-gap) power T_e*omega averaged over the last step, W, positive = motoring" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <ScalarVariable name="P_dc" valueReference="47" description="Electrical power into the machine u.i (= inverter DC-side power for a lossless inverter) averaged over the last step, W, positive = motoring" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <ScalarVariable name="P_loss" valueReference="48" description="Stator and rotor copper losses averaged over the last step, W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <ScalarVariable name="P_grid" valueReference="49" description="Catenary power by Eq. (12) for n_grid_motors motors like this one plus the auxiliary load, W, positive = drawn (P_F), negative = fed back (-P_B)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <ScalarVariable name="n_p" valueReference="0" description="Number of pole pairs. [P] 49 Hz stator = 2 x 24.5 Hz pinion rotation" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="control_mode" valueReference="1" description="0 = speed control (speed PI on omega_ref - omega_m gives T_ref; [P] the paper&apos;s mode), 1 = torque control (T_ref = T_ref_in)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="n_grid_motors" valueReference="2" description="Number of motors in Eq. (12): the &apos;16&apos; read as 4 motor cars x 4 motors of an 8-car train, applied to braking too. [P]/[E]" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="16"/>
+    </ScalarVariable>
+    <ScalarVariable name="vector" valueReference="3" description="Inverter voltage vector applied at the communication point: 0..7 for U0..U7" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="sector" valueReference="4" description="Sector 1..6 of the estimated stator flux (sector 1 = [-30 deg, 30 deg))" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="torque_state" valueReference="5" description="Torque comparator output: 1 increase, 0 hold, -1 decrease" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="flux_state" valueReference="6" description="Flux comparator output: 1 increase, 0 decrease" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="lumped_mechanics" valueReference="0" description="true: integrate Eq. (7) with J, D and T_load inside the FMU (stand-alone start-up); false: take omega_m from outside (coupled to the vehicle FMU; [P] the paper&apos;s set-up)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
