@@ -8,7 +8,9 @@
 //! 4. two-level flux and three-level torque hysteresis comparators;
 //! 5. the sector of ψ̂ (six 60° sectors, sector 1 = [−30°, 30°));
 //! 6. the switching table of Takahashi & Noguchi (1986): flux up → U(k+1)/U(k−1), flux down
-//!    → U(k+2)/U(k−2), torque hold → the zero vector U0 or U7 that needs fewer commutations.
+//!    → U(k+2)/U(k−2), torque hold → the zero vector U0 or U7 that needs fewer commutations;
+//!    torque hold with the flux below its band → U(k) (magnetising). Until the flux first
+//!    reaches its band the torque demand is held (pre-magnetisation, about ψ*/|U| ≈ 2 ms).
 
 use crate::inverter::commutations;
 use num_complex::Complex64 as C;
@@ -80,10 +82,14 @@ pub fn torque_comparator(state: i8, error: f64, band: f64) -> i8 {
 }
 
 /// The switching table: the inverter vector (0 … 7) for sector, flux and torque demand;
-/// `previous` decides the zero vector.
+/// `previous` decides the zero vector. `flux_low` (flux below its band) with a torque hold
+/// selects the radial vector U(k) instead of a zero vector, so that a machine at rest or
+/// under zero torque demand is magnetised (Takahashi's table alone would apply zero vectors
+/// to an unmagnetised machine forever).
 #[inline]
-pub fn select_vector(sector: u8, flux_up: bool, torque: i8, previous: u8) -> u8 {
+pub fn select_vector(sector: u8, flux_up: bool, torque: i8, previous: u8, flux_low: bool) -> u8 {
     let offset: i32 = match (flux_up, torque) {
+        (_, 0) if flux_low => 0,
         (_, 0) => {
             return if commutations(previous, 7) < commutations(previous, 0) {
                 7
@@ -112,6 +118,9 @@ pub struct Dtc {
     pub torque_est: f64,
     pub torque_ref: f64,
     pub samples: u64,
+    /// False until the flux estimate first reaches its band: until then the torque demand
+    /// is held at 0 and the machine is magnetised by radial vectors (pre-magnetisation).
+    pub magnetised: bool,
 }
 
 impl Default for Dtc {
@@ -127,6 +136,7 @@ impl Default for Dtc {
             torque_est: 0.0,
             torque_ref: 0.0,
             samples: 0,
+            magnetised: false,
         }
     }
 }
@@ -157,13 +167,25 @@ impl Dtc {
         };
         let mag = self.psi_est.norm();
         self.flux_up = flux_comparator(self.flux_up, mag, p.psi_ref, p.psi_band);
-        self.torque_state = torque_comparator(
-            self.torque_state,
-            self.torque_ref - self.torque_est,
-            p.torque_band,
-        );
+        self.magnetised |= mag >= p.psi_ref - p.psi_band;
+        self.torque_state = if self.magnetised {
+            torque_comparator(
+                self.torque_state,
+                self.torque_ref - self.torque_est,
+                p.torque_band,
+            )
+        } else {
+            0
+        };
         self.sector = sector(self.psi_est);
-        self.vector = select_vector(self.sector, self.flux_up, self.torque_state, self.vector);
+        let flux_low = mag < p.psi_ref - p.psi_band;
+        self.vector = select_vector(
+            self.sector,
+            self.flux_up,
+            self.torque_state,
+            self.vector,
+            flux_low,
+        );
         self.vector
     }
 

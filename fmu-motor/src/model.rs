@@ -418,6 +418,7 @@ impl fmi2::Model for TractionMotor {
         w.u64(st.next_sample);
         w.u64(d.samples);
         w.bool(d.flux_up);
+        w.bool(d.magnetised);
         w.i32(i32::from(d.torque_state));
         w.i32(i32::from(d.vector));
         w.i32(i32::from(d.sector));
@@ -436,6 +437,7 @@ impl fmi2::Model for TractionMotor {
         let next_sample = r.u64()?;
         let samples = r.u64()?;
         let flux_up = r.bool()?;
+        let magnetised = r.bool()?;
         let small = |x: i32, lo: i32, hi: i32, what: &str| {
             if (lo..=hi).contains(&x) {
                 Ok(x)
@@ -462,6 +464,7 @@ impl fmi2::Model for TractionMotor {
             torque_est: f[5],
             torque_ref: f[6],
             samples,
+            magnetised,
         };
         self.st = State {
             psi_s: c[0],
