@@ -275,7 +275,7 @@ impl Values {
 /// reference, the table of [`Variable`]s in the same order, and indexing of
 /// [`Values`] by the enum.
 ///
-/// ```ignore
+/// ```text
 /// fmi2::variable_table! { real: pub enum R, pub static REALS {
 ///     Rs => Variable::parameter("Rs", 0.12, "Ohm", "stator resistance [E]"),
 /// } }

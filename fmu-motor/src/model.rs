@@ -64,27 +64,45 @@ pub struct TractionMotor {
     st: State,
 }
 
-fn positive(name: &'static str, x: f64) -> Result<f64, ModelError> {
-    if x > 0.0 {
-        Ok(x)
-    } else {
-        Err(ModelError::Parameter {
-            name,
-            value: x.to_string(),
-            expected: "a value > 0".into(),
-        })
+fn invalid(name: &'static str, x: f64, expected: String) -> ModelError {
+    ModelError::Parameter {
+        name,
+        value: x.to_string(),
+        expected,
     }
 }
 
+fn positive(name: &'static str, x: f64) -> Result<f64, ModelError> {
+    if x > 0.0 && x.is_finite() {
+        Ok(x)
+    } else {
+        Err(invalid(name, x, "a finite value > 0".into()))
+    }
+}
+
+fn non_negative(name: &'static str, x: f64) -> Result<f64, ModelError> {
+    if x >= 0.0 && x.is_finite() {
+        Ok(x)
+    } else {
+        Err(invalid(name, x, "a finite value >= 0".into()))
+    }
+}
+
+/// `x` in `[lo, hi]`.
 fn in_range(name: &'static str, x: f64, lo: f64, hi: f64) -> Result<f64, ModelError> {
     if (lo..=hi).contains(&x) {
         Ok(x)
     } else {
-        Err(ModelError::Parameter {
-            name,
-            value: x.to_string(),
-            expected: format!("a value in [{lo}, {hi}]"),
-        })
+        Err(invalid(name, x, format!("a value in [{lo}, {hi}]")))
+    }
+}
+
+/// An efficiency or fraction in `(0, 1]`.
+fn fraction(name: &'static str, x: f64) -> Result<f64, ModelError> {
+    if x > 0.0 && x <= 1.0 {
+        Ok(x)
+    } else {
+        Err(invalid(name, x, "a value in (0, 1]".into()))
     }
 }
 
@@ -113,7 +131,14 @@ impl Config {
         };
         let ts = in_range("Ts", v[R::Ts], 1e-8, 1e-3)?;
         let psi_ref = positive("psi_ref", v[R::psi_ref])?;
-        let psi_band = in_range("psi_band", v[R::psi_band], f64::MIN_POSITIVE, 0.5 * psi_ref)?;
+        let psi_band = positive("psi_band", v[R::psi_band])?;
+        if psi_band > 0.5 * psi_ref {
+            return Err(invalid(
+                "psi_band",
+                psi_band,
+                format!("a value in (0, psi_ref/2 = {}]", 0.5 * psi_ref),
+            ));
+        }
         let dtc = DtcParams {
             psi_ref,
             psi_band,
@@ -121,8 +146,8 @@ impl Config {
             ts,
             rs,
             pole_pairs: machine.pole_pairs,
-            kp: in_range("Kp", v[R::Kp], 0.0, f64::MAX)?,
-            ki: in_range("Ki", v[R::Ki], 0.0, f64::MAX)?,
+            kp: non_negative("Kp", v[R::Kp])?,
+            ki: non_negative("Ki", v[R::Ki])?,
             torque_max: positive("T_max", v[R::T_max])?,
         };
         let mode = v[I::control_mode];
@@ -142,10 +167,10 @@ impl Config {
             });
         }
         let grid = Grid {
-            eta_g: in_range("eta_g", v[R::eta_g], f64::MIN_POSITIVE, 1.0)?,
-            eta_m: in_range("eta_M", v[R::eta_M], f64::MIN_POSITIVE, 1.0)?,
-            eta_i: in_range("eta_i", v[R::eta_i], f64::MIN_POSITIVE, 1.0)?,
-            s_aux: in_range("S_aux", v[R::S_aux], 0.0, f64::MAX)?,
+            eta_g: fraction("eta_g", v[R::eta_g])?,
+            eta_m: fraction("eta_M", v[R::eta_M])?,
+            eta_i: fraction("eta_i", v[R::eta_i])?,
+            s_aux: non_negative("S_aux", v[R::S_aux])?,
             cos_phi_aux: in_range("cos_phi_aux", v[R::cos_phi_aux], 0.0, 1.0)?,
             motors: f64::from(n_grid),
         };
@@ -157,7 +182,7 @@ impl Config {
             lumped: v[B::lumped_mechanics],
             torque_mode: mode == 1,
             inertia: positive("J", v[R::J])?,
-            damping: in_range("D", v[R::D], 0.0, f64::MAX)?,
+            damping: non_negative("D", v[R::D])?,
             grid,
             full: Propagator::new(&machine.system_matrix(omega), ts),
             cached_omega: omega,

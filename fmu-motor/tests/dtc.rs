@@ -77,9 +77,9 @@ fn inverter_vectors_have_the_power_invariant_magnitude() {
     let vdc = 3000.0;
     let u = vectors(vdc);
     assert!(u[0].norm() < 1e-12 && u[7].norm() < 1e-12);
-    for k in 1..=6usize {
-        assert!((u[k].norm() - (2.0f64 / 3.0).sqrt() * vdc).abs() < 1e-9);
-        let angle = u[k].arg().rem_euclid(2.0 * PI);
+    for (k, uk) in u.iter().enumerate().skip(1).take(6) {
+        assert!((uk.norm() - (2.0f64 / 3.0).sqrt() * vdc).abs() < 1e-9);
+        let angle = uk.arg().rem_euclid(2.0 * PI);
         assert!(
             (angle - (k as f64 - 1.0) * PI / 3.0).abs() < 1e-12,
             "U{k} at {angle}"
