@@ -145,6 +145,10 @@ pub struct Instance<M: Model> {
     values: Values,
     model: M,
     resources: Option<PathBuf>,
+    /// Value references of the real inputs, checked for finiteness before every step.
+    real_inputs: Vec<usize>,
+    /// Value references of the real parameters, checked at initialisation.
+    real_parameters: Vec<usize>,
 }
 
 const INSTANCE_MAGIC: u64 = u64::from_le_bytes(*b"FMI2INST");
@@ -180,6 +184,8 @@ impl<M: Model> Instance<M> {
             values: Values::from_start(M::reals(), M::integers(), M::booleans()),
             model: M::new(),
             resources,
+            real_inputs: indices::<M>(crate::Causality::Input),
+            real_parameters: indices::<M>(crate::Causality::Parameter),
         })
     }
 
@@ -254,7 +260,7 @@ impl<M: Model> Instance<M> {
     pub fn exit_initialization_mode(&mut self) -> Result<(), CallError> {
         const F: &str = "fmi2ExitInitializationMode";
         self.enter(F)?;
-        self.check_real_finite(F, |v| v.causality == crate::Causality::Parameter)?;
+        self.check_finite(F, &self.real_parameters)?;
         let ctx = Context {
             log: &self.logger,
             resources: self.resources.as_deref(),
@@ -363,30 +369,31 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    fn check_real_finite(
-        &self,
-        function: &'static str,
-        which: impl Fn(&Variable) -> bool,
-    ) -> Result<(), CallError> {
-        for (v, &x) in M::reals().iter().zip(&self.values.reals) {
-            if which(v) && !x.is_finite() {
-                let error = if v.causality == crate::Causality::Input {
-                    ModelError::Input {
-                        name: v.name,
-                        value: x.to_string(),
-                        expected: "a finite number".into(),
-                    }
-                } else {
-                    ModelError::Parameter {
-                        name: v.name,
-                        value: x.to_string(),
-                        expected: "a finite number".into(),
-                    }
-                };
-                return Err(CallError::Model { function, error });
+    /// The first non-finite real among `indices` as an error naming it.
+    fn check_finite(&self, function: &'static str, indices: &[usize]) -> Result<(), CallError> {
+        let Some(&i) = indices.iter().find(|&&i| !self.values.reals[i].is_finite()) else {
+            return Ok(());
+        };
+        let v = &M::reals()[i];
+        let (name, value, expected) = (
+            v.name,
+            self.values.reals[i].to_string(),
+            "a finite number".to_string(),
+        );
+        let error = if v.causality == crate::Causality::Input {
+            ModelError::Input {
+                name,
+                value,
+                expected,
             }
-        }
-        Ok(())
+        } else {
+            ModelError::Parameter {
+                name,
+                value,
+                expected,
+            }
+        };
+        Err(CallError::Model { function, error })
     }
 
     pub fn do_step(&mut self, current: f64, h: f64) -> Result<(), CallError> {
@@ -417,7 +424,7 @@ impl<M: Model> Instance<M> {
                 ));
             }
         }
-        self.check_real_finite(F, |v| v.causality == crate::Causality::Input)?;
+        self.check_finite(F, &self.real_inputs)?;
         let ctx = Context {
             log: &self.logger,
             resources: self.resources.as_deref(),
@@ -529,6 +536,15 @@ impl<M: Model> Instance<M> {
     pub fn last_successful_time(&self) -> f64 {
         self.time
     }
+}
+
+fn indices<M: Model>(c: crate::Causality) -> Vec<usize> {
+    M::reals()
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == c)
+        .map(|(i, _)| i)
+        .collect()
 }
 
 fn invalid(function: &'static str, message: String) -> CallError {

@@ -12,7 +12,8 @@
 //!    torque hold with the flux below its band → U(k) (magnetising). Until the flux first
 //!    reaches its band the torque demand is held (pre-magnetisation, about ψ*/|U| ≈ 2 ms).
 
-use crate::inverter::commutations;
+use crate::frames::magnitude;
+use crate::inverter::ZERO_AFTER;
 use num_complex::Complex64 as C;
 
 const SQRT3: f64 = 1.732_050_807_568_877_2;
@@ -90,13 +91,7 @@ pub fn torque_comparator(state: i8, error: f64, band: f64) -> i8 {
 pub fn select_vector(sector: u8, flux_up: bool, torque: i8, previous: u8, flux_low: bool) -> u8 {
     let offset: i32 = match (flux_up, torque) {
         (_, 0) if flux_low => 0,
-        (_, 0) => {
-            return if commutations(previous, 7) < commutations(previous, 0) {
-                7
-            } else {
-                0
-            };
-        }
+        (_, 0) => return ZERO_AFTER[previous as usize],
         (true, 1) => 1,
         (true, _) => -1,
         (false, 1) => 2,
@@ -165,7 +160,7 @@ impl Dtc {
             Reference::Torque(t) => t.clamp(-p.torque_max, p.torque_max),
             Reference::Speed { omega_ref, omega_m } => self.speed_pi(p, omega_ref - omega_m),
         };
-        let mag = self.psi_est.norm();
+        let mag = magnitude(self.psi_est);
         self.flux_up = flux_comparator(self.flux_up, mag, p.psi_ref, p.psi_band);
         self.magnetised |= mag >= p.psi_ref - p.psi_band;
         self.torque_state = if self.magnetised {

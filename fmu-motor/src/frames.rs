@@ -22,3 +22,10 @@ pub fn inverse_clarke(x: C) -> [f64; 3] {
         K * (-0.5 * x.re - S3_2 * x.im),
     ]
 }
+
+/// |x| by `sqrt(re² + im²)`: the flux and current magnitudes here never come near overflow,
+/// so the slower overflow-safe `hypot` of `Complex::norm` is not needed.
+#[inline]
+pub fn magnitude(x: C) -> f64 {
+    x.norm_sqr().sqrt()
+}

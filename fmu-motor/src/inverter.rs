@@ -39,10 +39,22 @@ pub fn vectors(vdc: f64) -> [C; 8] {
 }
 
 /// Number of inverter legs that change state between two vectors.
-pub fn commutations(from: u8, to: u8) -> u32 {
-    SWITCHES[from as usize]
-        .iter()
-        .zip(SWITCHES[to as usize])
-        .filter(|(a, b)| **a != *b)
-        .count() as u32
+pub const fn commutations(from: u8, to: u8) -> u32 {
+    let (a, b) = (SWITCHES[from as usize], SWITCHES[to as usize]);
+    (a[0] != b[0]) as u32 + (a[1] != b[1]) as u32 + (a[2] != b[2]) as u32
 }
+
+/// The zero vector (U0 or U7) reached from vector `k` with fewer commutations.
+pub const ZERO_AFTER: [u8; 8] = {
+    let mut t = [0u8; 8];
+    let mut k = 0;
+    while k < 8 {
+        t[k] = if commutations(k as u8, 7) < commutations(k as u8, 0) {
+            7
+        } else {
+            0
+        };
+        k += 1;
+    }
+    t
+};

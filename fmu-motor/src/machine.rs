@@ -12,9 +12,11 @@
 //! and, between inverter switchings, has constant input, so it is advanced *exactly* by
 //! `z(t+τ) = Φ z(t) + g u` with `Φ = e^{Mτ}`, `g = ∫₀^τ e^{Ms} ds e₁` ([`Propagator`]).
 
+use crate::frames::magnitude;
 use num_complex::Complex64 as C;
 
-/// Machine constants, SI, power-invariant per-phase T-equivalent circuit.
+/// Machine constants, SI, power-invariant per-phase T-equivalent circuit, with the inverse
+/// inductance matrix of Eq. (4) precomputed (the hot path then has no division).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MachineParams {
     pub rs: f64,
@@ -23,6 +25,8 @@ pub struct MachineParams {
     pub lr: f64,
     pub lm: f64,
     pub pole_pairs: f64,
+    /// `L_r/D`, `L_m/D`, `L_s/D` with `D = L_s L_r − L_m²`.
+    inv: [f64; 3],
 }
 
 /// A 2×2 complex matrix.
@@ -74,12 +78,25 @@ impl Mat2 {
     pub fn norm_inf(&self) -> f64 {
         self.0
             .iter()
-            .map(|r| r.iter().map(|x| x.norm()).sum::<f64>())
+            .map(|r| r.iter().map(|&x| magnitude(x)).sum::<f64>())
             .fold(0.0, f64::max)
     }
 }
 
 impl MachineParams {
+    pub fn new(rs: f64, rr: f64, ls: f64, lr: f64, lm: f64, pole_pairs: f64) -> Self {
+        let d = ls * lr - lm * lm;
+        MachineParams {
+            rs,
+            rr,
+            ls,
+            lr,
+            lm,
+            pole_pairs,
+            inv: [lr / d, lm / d, ls / d],
+        }
+    }
+
     /// `L_s L_r − L_m²`, positive for a physical machine.
     pub fn det(&self) -> f64 {
         self.ls * self.lr - self.lm * self.lm

@@ -8,7 +8,7 @@
 //! is handled exactly and the remainder carries into the next step.
 
 use crate::dtc::{Dtc, DtcParams, Reference};
-use crate::frames::inverse_clarke;
+use crate::frames::{inverse_clarke, magnitude};
 use crate::grid::Grid;
 use crate::inverter::{phase_voltages, vectors};
 use crate::machine::{MachineParams, Propagator};
@@ -23,6 +23,7 @@ struct Config {
     machine: MachineParams,
     dtc: DtcParams,
     vectors: [C; 8],
+    inv_rs: f64,
     lumped: bool,
     torque_mode: bool,
     inertia: f64,
@@ -55,7 +56,33 @@ struct Step {
     e_loss: f64,
     e_mech: f64,
     torque_impulse: f64,
+    /// Unwrapped rotation of ψ_s, summed between checkpoints.
     angle: f64,
+    checkpoint: C,
+}
+
+/// Samples between flux-angle checkpoints: 64·20 µs turns the field by at most 1.1 rad at
+/// the machine's 138 Hz top frequency, well inside atan2's unambiguous ±π.
+const ANGLE_CHECKPOINT: u64 = 64;
+
+impl Step {
+    fn starting_at(psi_s: C) -> Step {
+        Step {
+            checkpoint: psi_s,
+            ..Step::default()
+        }
+    }
+
+    /// Adds the rotation of ψ_s since the last checkpoint.
+    fn checkpoint(&mut self, psi_s: C) {
+        let a = self.checkpoint;
+        let cross = a.re * psi_s.im - a.im * psi_s.re;
+        let dot = a.re * psi_s.re + a.im * psi_s.im;
+        if dot != 0.0 || cross != 0.0 {
+            self.angle += cross.atan2(dot);
+        }
+        self.checkpoint = psi_s;
+    }
 }
 
 #[derive(Debug, Clone)]
@@ -121,14 +148,7 @@ impl Config {
                 expected: "an integer in [1, 20]".into(),
             });
         }
-        let machine = MachineParams {
-            rs,
-            rr,
-            ls: lm + lls,
-            lr: lm + llr,
-            lm,
-            pole_pairs: f64::from(pole_pairs),
-        };
+        let machine = MachineParams::new(rs, rr, lm + lls, lm + llr, lm, f64::from(pole_pairs));
         let ts = in_range("Ts", v[R::Ts], 1e-8, 1e-3)?;
         let psi_ref = positive("psi_ref", v[R::psi_ref])?;
         let psi_band = positive("psi_band", v[R::psi_band])?;
@@ -179,6 +199,7 @@ impl Config {
             machine,
             dtc,
             vectors: vectors(positive("Vdc", v[R::Vdc])?),
+            inv_rs: 1.0 / rs,
             lumped: v[B::lumped_mechanics],
             torque_mode: mode == 1,
             inertia: positive("J", v[R::J])?,
@@ -189,16 +210,18 @@ impl Config {
         })
     }
 
+    /// Whether `tau` is a full sample interval (then the cached propagator applies).
     #[inline]
-    fn propagator(&mut self, omega: f64, tau: f64) -> Propagator {
-        if (tau - self.dtc.ts).abs() <= 1e-9 * self.dtc.ts {
-            if omega.to_bits() != self.cached_omega.to_bits() {
-                self.full = Propagator::new(&self.machine.system_matrix(omega), self.dtc.ts);
-                self.cached_omega = omega;
-            }
-            self.full
-        } else {
-            Propagator::new(&self.machine.system_matrix(omega), tau)
+    fn is_full(&self, tau: f64) -> bool {
+        (tau - self.dtc.ts).abs() <= 1e-9 * self.dtc.ts
+    }
+
+    /// Makes the cached full-interval propagator the one for `omega`.
+    #[inline]
+    fn refresh(&mut self, omega: f64) {
+        if omega.to_bits() != self.cached_omega.to_bits() {
+            self.full = Propagator::new(&self.machine.system_matrix(omega), self.dtc.ts);
+            self.cached_omega = omega;
         }
     }
 }
@@ -228,13 +251,20 @@ impl State {
             return;
         }
         let u = cfg.vectors[self.dtc.vector as usize];
-        let prop = cfg.propagator(self.omega, tau);
+        let partial;
+        let prop = if cfg.is_full(tau) {
+            cfg.refresh(self.omega);
+            &cfg.full
+        } else {
+            partial = Propagator::new(&cfg.machine.system_matrix(self.omega), tau);
+            &partial
+        };
         let [psi_s, psi_r] = prop.step([self.psi_s, self.psi_r], u);
         let m = cfg.machine;
         let (i_s, i_r) = m.currents(psi_s, psi_r);
         let t_e = m.torque(psi_s, i_s);
         // ∫ i_s dt = (u τ − Δψ_s)/R_s exactly, so the electrical energy is exact.
-        let q = (u * tau - (psi_s - self.psi_s)) / m.rs;
+        let q = (u * tau - (psi_s - self.psi_s)) * cfg.inv_rs;
         acc.e_dc += u.re * q.re + u.im * q.im;
         acc.e_loss += 0.5
             * tau
@@ -243,11 +273,6 @@ impl State {
         let torque_mean = 0.5 * (self.t_e + t_e);
         acc.torque_impulse += tau * torque_mean;
         acc.e_mech += tau * torque_mean * self.omega;
-        let cross = self.psi_s.re * psi_s.im - self.psi_s.im * psi_s.re;
-        let dot = self.psi_s.re * psi_s.re + self.psi_s.im * psi_s.im;
-        if dot != 0.0 || cross != 0.0 {
-            acc.angle += cross.atan2(dot);
-        }
         (self.psi_s, self.psi_r, self.i_s, self.i_r, self.t_e) = (psi_s, psi_r, i_s, i_r, t_e);
         if cfg.lumped {
             self.omega += tau * (torque_mean - load - cfg.damping * self.omega) / cfg.inertia;
@@ -282,11 +307,11 @@ impl TractionMotor {
         v[R::T_e] = st.t_e;
         v[R::T_ref] = st.dtc.torque_ref;
         v[R::T_est] = st.dtc.torque_est;
-        v[R::psi_s] = st.psi_s.norm();
-        v[R::psi_s_est] = st.dtc.psi_est.norm();
+        v[R::psi_s] = magnitude(st.psi_s);
+        v[R::psi_s_est] = magnitude(st.dtc.psi_est);
         v[R::psi_s_alpha] = st.psi_s.re;
         v[R::psi_s_beta] = st.psi_s.im;
-        v[R::psi_r] = st.psi_r.norm();
+        v[R::psi_r] = magnitude(st.psi_r);
         v[R::omega_rotor] = st.omega;
         let rotor_hz = cfg.machine.pole_pairs * st.omega / (2.0 * PI);
         let (t_avg, f_s, p_mech, p_dc, p_loss) = match step {
@@ -403,18 +428,22 @@ impl fmi2::Model for TractionMotor {
         let (omega_ref, torque_in, load) = (v[R::omega_ref], v[R::T_ref_in], v[R::T_load]);
         let ts = cfg.dtc.ts;
         let t_end = t + h;
-        let mut acc = Step::default();
+        let mut acc = Step::starting_at(st.psi_s);
         loop {
             let t_sample = st.t0 + st.next_sample as f64 * ts;
             if t_sample > t_end + 1e-9 * ts {
                 st.advance(cfg, t_end - st.t, load, &mut acc);
                 st.t = t_end;
+                acc.checkpoint(st.psi_s);
                 break;
             }
             st.advance(cfg, t_sample - st.t, load, &mut acc);
             st.t = t_sample;
             st.sample(cfg, omega_ref, torque_in);
             st.next_sample += 1;
+            if st.next_sample % ANGLE_CHECKPOINT == 0 {
+                acc.checkpoint(st.psi_s);
+            }
         }
         self.check_finite()?;
         self.write_outputs(v, Some((h, &acc)));

@@ -103,14 +103,14 @@ pub fn default_machine() -> MachineParams {
         fmi2::Start::Integer(x) => f64::from(x),
         _ => unreachable!(),
     };
-    MachineParams {
-        rs: start(R::Rs),
-        rr: start(R::Rr),
-        ls: lm + start(R::Lls),
-        lr: lm + start(R::Llr),
+    MachineParams::new(
+        start(R::Rs),
+        start(R::Rr),
+        lm + start(R::Lls),
+        lm + start(R::Llr),
         lm,
-        pole_pairs: p,
-    }
+        p,
+    )
 }
 
 pub fn start_value(r: R) -> f64 {
