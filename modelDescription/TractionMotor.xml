@@ -133,8 +133,8 @@
     <ScalarVariable name="omega_m" valueReference="21" description="Rotor mechanical angular velocity from the mechanics (vehicle FMU), rad/s, positive = forward; ignored with lumped_mechanics" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="omega_ref" valueReference="22" description="Rotor speed reference of the speed PI, rad/s, positive = forward (paper: 153 rad/s traction, 60 rad/s braking)" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="rpm" start="0.0"/>
+    <ScalarVariable name="omega_ref" valueReference="22" description="Rotor speed reference of the speed PI, rad/s, positive = forward. Default [P] the paper&apos;s traction reference 153 rad/s (braking: 60 rad/s)" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="rpm" start="153.0"/>
     </ScalarVariable>
     <ScalarVariable name="T_ref_in" valueReference="23" description="Torque reference in torque-control mode (control_mode = 1), N.m, positive = motoring; clamped to +-T_max" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>

@@ -33,7 +33,7 @@ fmi2::variable_table! { real: pub enum R, pub static REALS {
     cos_phi_aux => V::parameter("cos_phi_aux", 0.87, "1", "Auxiliary inverter power factor of Eq. (12). [P] Table 3"),
     // ---- inputs ----
     omega_m => V::input("omega_m", 0.0, "rad/s", "Rotor mechanical angular velocity from the mechanics (vehicle FMU), rad/s, positive = forward; ignored with lumped_mechanics").display("rpm"),
-    omega_ref => V::input("omega_ref", 0.0, "rad/s", "Rotor speed reference of the speed PI, rad/s, positive = forward (paper: 153 rad/s traction, 60 rad/s braking)").display("rpm"),
+    omega_ref => V::input("omega_ref", 153.0, "rad/s", "Rotor speed reference of the speed PI, rad/s, positive = forward. Default [P] the paper's traction reference 153 rad/s (braking: 60 rad/s)").display("rpm"),
     T_ref_in => V::input("T_ref_in", 0.0, "N.m", "Torque reference in torque-control mode (control_mode = 1), N.m, positive = motoring; clamped to +-T_max"),
     T_load => V::input("T_load", 0.0, "N.m", "Load torque T_m of Eq. (7) on the rotor, N.m, positive = braking the forward motion; lumped_mechanics only"),
     // ---- outputs ----
