@@ -14,7 +14,18 @@ pub struct DisplayUnit {
 pub struct Unit {
     pub name: &'static str,
     pub base: BaseUnit,
+    /// SI value = factor · value (for units such as N/t that are not coherent SI).
+    pub factor: f64,
     pub display: &'static [DisplayUnit],
+}
+
+const fn si(name: &'static str, base: BaseUnit, display: &'static [DisplayUnit]) -> Unit {
+    Unit {
+        name,
+        base,
+        factor: 1.0,
+        display,
+    }
 }
 
 const fn du(name: &'static str, factor: f64) -> DisplayUnit {
@@ -30,120 +41,59 @@ const RAD_TO_DEG: f64 = 180.0 / std::f64::consts::PI;
 
 //                                   kg  m   s   A   K mol cd rad
 pub static UNITS: &[Unit] = &[
+    si("1", [0, 0, 0, 0, 0, 0, 0, 0], &[du("%", 100.0)]),
+    si(
+        "s",
+        [0, 0, 1, 0, 0, 0, 0, 0],
+        &[du("ms", 1e3), du("us", 1e6)],
+    ),
+    si("Hz", [0, 0, -1, 0, 0, 0, 0, 0], &[]),
+    si("m", [0, 1, 0, 0, 0, 0, 0, 0], &[du("mm", 1e3)]),
+    si("m/s", [0, 1, -1, 0, 0, 0, 0, 0], &[du("km/h", 3.6)]),
+    si("m/s2", [0, 1, -2, 0, 0, 0, 0, 0], &[]),
+    si("kg", [1, 0, 0, 0, 0, 0, 0, 0], &[du("t", 1e-3)]),
+    si("kg.m2", [1, 2, 0, 0, 0, 0, 0, 0], &[]),
+    si("N", [1, 1, -2, 0, 0, 0, 0, 0], &[du("kN", 1e-3)]),
+    si("N.m", [1, 2, -2, 0, 0, 0, 0, 0], &[du("kN.m", 1e-3)]),
+    si("N/m", [1, 0, -2, 0, 0, 0, 0, 0], &[du("MN/m", 1e-6)]),
+    si("N.s/m", [1, 0, -1, 0, 0, 0, 0, 0], &[du("kN.s/m", 1e-3)]),
+    si("N.m/rad", [1, 2, -2, 0, 0, 0, 0, -1], &[]),
+    si("N.m.s/rad", [1, 2, -1, 0, 0, 0, 0, -1], &[]),
+    si("rad", [0, 0, 0, 0, 0, 0, 0, 1], &[du("deg", RAD_TO_DEG)]),
+    si("rad/s", [0, 0, -1, 0, 0, 0, 0, 1], &[du("rpm", RAD_TO_RPM)]),
+    si("A", [0, 0, 0, 1, 0, 0, 0, 0], &[du("kA", 1e-3)]),
+    si("V", [1, 2, -3, -1, 0, 0, 0, 0], &[du("kV", 1e-3)]),
+    si("Ohm", [1, 2, -3, -2, 0, 0, 0, 0], &[du("mOhm", 1e3)]),
+    si("H", [1, 2, -2, -2, 0, 0, 0, 0], &[du("mH", 1e3)]),
+    si("Wb", [1, 2, -2, -1, 0, 0, 0, 0], &[]),
+    si(
+        "W",
+        [1, 2, -3, 0, 0, 0, 0, 0],
+        &[du("kW", 1e-3), du("MW", 1e-6)],
+    ),
+    si("VA", [1, 2, -3, 0, 0, 0, 0, 0], &[du("kVA", 1e-3)]),
+    si("Pa", [1, -1, -2, 0, 0, 0, 0, 0], &[du("GPa", 1e-9)]),
+    si("J", [1, 2, -2, 0, 0, 0, 0, 0], &[du("kJ", 1e-3)]),
+    si("N/m3", [1, -2, -2, 0, 0, 0, 0, 0], &[]),
+    si("s/m", [0, -1, 1, 0, 0, 0, 0, 0], &[]),
+    // Eq. (15) of the paper: specific resistance per tonne, v in km/h.
     Unit {
-        name: "1",
-        base: [0, 0, 0, 0, 0, 0, 0, 0],
-        display: &[du("%", 100.0)],
-    },
-    Unit {
-        name: "s",
-        base: [0, 0, 1, 0, 0, 0, 0, 0],
-        display: &[du("ms", 1e3), du("us", 1e6)],
-    },
-    Unit {
-        name: "Hz",
-        base: [0, 0, -1, 0, 0, 0, 0, 0],
-        display: &[],
-    },
-    Unit {
-        name: "m",
-        base: [0, 1, 0, 0, 0, 0, 0, 0],
-        display: &[du("mm", 1e3)],
-    },
-    Unit {
-        name: "m/s",
-        base: [0, 1, -1, 0, 0, 0, 0, 0],
-        display: &[du("km/h", 3.6)],
-    },
-    Unit {
-        name: "m/s2",
+        name: "N/t",
         base: [0, 1, -2, 0, 0, 0, 0, 0],
+        factor: 1e-3,
         display: &[],
     },
     Unit {
-        name: "kg",
-        base: [1, 0, 0, 0, 0, 0, 0, 0],
-        display: &[du("t", 1e-3)],
-    },
-    Unit {
-        name: "kg.m2",
-        base: [1, 2, 0, 0, 0, 0, 0, 0],
+        name: "N.h/(t.km)",
+        base: [0, 0, -1, 0, 0, 0, 0, 0],
+        factor: 3.6e-3,
         display: &[],
     },
     Unit {
-        name: "N",
-        base: [1, 1, -2, 0, 0, 0, 0, 0],
-        display: &[du("kN", 1e-3)],
-    },
-    Unit {
-        name: "N.m",
-        base: [1, 2, -2, 0, 0, 0, 0, 0],
-        display: &[du("kN.m", 1e-3)],
-    },
-    Unit {
-        name: "N/m",
-        base: [1, 0, -2, 0, 0, 0, 0, 0],
-        display: &[du("MN/m", 1e-6)],
-    },
-    Unit {
-        name: "N.s/m",
-        base: [1, 0, -1, 0, 0, 0, 0, 0],
-        display: &[du("kN.s/m", 1e-3)],
-    },
-    Unit {
-        name: "N.m/rad",
-        base: [1, 2, -2, 0, 0, 0, 0, -1],
+        name: "N.h2/(t.km2)",
+        base: [0, -1, 0, 0, 0, 0, 0, 0],
+        factor: 1.296e-2,
         display: &[],
-    },
-    Unit {
-        name: "N.m.s/rad",
-        base: [1, 2, -1, 0, 0, 0, 0, -1],
-        display: &[],
-    },
-    Unit {
-        name: "rad",
-        base: [0, 0, 0, 0, 0, 0, 0, 1],
-        display: &[du("deg", RAD_TO_DEG)],
-    },
-    Unit {
-        name: "rad/s",
-        base: [0, 0, -1, 0, 0, 0, 0, 1],
-        display: &[du("rpm", RAD_TO_RPM)],
-    },
-    Unit {
-        name: "A",
-        base: [0, 0, 0, 1, 0, 0, 0, 0],
-        display: &[du("kA", 1e-3)],
-    },
-    Unit {
-        name: "V",
-        base: [1, 2, -3, -1, 0, 0, 0, 0],
-        display: &[du("kV", 1e-3)],
-    },
-    Unit {
-        name: "Ohm",
-        base: [1, 2, -3, -2, 0, 0, 0, 0],
-        display: &[du("mOhm", 1e3)],
-    },
-    Unit {
-        name: "H",
-        base: [1, 2, -2, -2, 0, 0, 0, 0],
-        display: &[du("mH", 1e3)],
-    },
-    Unit {
-        name: "Wb",
-        base: [1, 2, -2, -1, 0, 0, 0, 0],
-        display: &[],
-    },
-    Unit {
-        name: "W",
-        base: [1, 2, -3, 0, 0, 0, 0, 0],
-        display: &[du("kW", 1e-3), du("MW", 1e-6)],
-    },
-    Unit {
-        name: "VA",
-        base: [1, 2, -3, 0, 0, 0, 0, 0],
-        display: &[du("kVA", 1e-3)],
     },
 ];
 

@@ -142,12 +142,15 @@ pub fn model_description<M: Model>() -> Result<String, String> {
         let u = unit(name).expect("checked");
         start(&mut w, "Unit", &[("name", u.name.into())]);
         let labels = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"];
-        let attrs: Vec<(&str, String)> = labels
+        let mut attrs: Vec<(&str, String)> = labels
             .iter()
             .zip(u.base)
             .filter(|(_, e)| *e != 0)
             .map(|(l, e)| (*l, e.to_string()))
             .collect();
+        if u.factor != 1.0 {
+            attrs.push(("factor", num(u.factor)));
+        }
         empty(&mut w, "BaseUnit", &attrs);
         for d in u.display {
             empty(

@@ -1,0 +1,75 @@
+//! Throughput of the MotorCar FMU through its C ABI at 100 km/h under constant torque: the
+//! car starts running at 100 km/h (parameter v0) with the hold torque of 69 N·m per motor;
+//! communication step 1e-4 s; per step fmi2SetReal(T_m1..4), fmi2DoStep,
+//! fmi2GetReal(omega_m1..4, v). Prints the median over repetitions in simulated seconds per
+//! wall second. `cargo bench -p fmu-vehicle --bench throughput [-- SECONDS REPS]`
+
+use fmi2::types::*;
+use fmu_vehicle::fmi2_exports::*;
+use fmu_vehicle::variables::R;
+use std::ffi::CString;
+use std::time::Instant;
+
+fn run(seconds: f64) -> (f64, f64) {
+    let cb = fmi2CallbackFunctions {
+        logger: None,
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    };
+    let guid = CString::new(fmi2::guid::guid::<fmu_vehicle::MotorCar>()).unwrap();
+    let h = 1e-4;
+    let ins = [R::T_m1, R::T_m2, R::T_m3, R::T_m4].map(|r| r.vr());
+    let outs = [R::omega_m1, R::omega_m2, R::omega_m3, R::omega_m4, R::v].map(|r| r.vr());
+    let mut y = [0.0; 5];
+    unsafe {
+        let c = fmi2Instantiate(
+            c"bench".as_ptr(),
+            fmi2CoSimulation,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &cb,
+            0,
+            0,
+        );
+        assert!(!c.is_null());
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
+        assert_eq!(fmi2SetReal(c, &R::v0.vr(), 1, &(100.0 / 3.6)), fmi2OK);
+        assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
+        let t_hold = [69.0; 4];
+        let n = (seconds / h).round() as usize;
+        let start = Instant::now();
+        for k in 0..n {
+            assert_eq!(fmi2SetReal(c, ins.as_ptr(), 4, t_hold.as_ptr()), fmi2OK);
+            assert_eq!(fmi2DoStep(c, k as f64 * h, h, 1), fmi2OK);
+            assert_eq!(fmi2GetReal(c, outs.as_ptr(), 5, y.as_mut_ptr()), fmi2OK);
+        }
+        let wall = start.elapsed().as_secs_f64();
+        fmi2FreeInstance(c);
+        (wall, y[4])
+    }
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args()
+        .skip(1)
+        .filter(|a| !a.starts_with('-'))
+        .collect();
+    let seconds: f64 = args.first().and_then(|s| s.parse().ok()).unwrap_or(2.0);
+    let reps: usize = args.get(1).and_then(|s| s.parse().ok()).unwrap_or(3);
+    let mut walls = Vec::new();
+    let mut v = 0.0;
+    for _ in 0..reps {
+        let (w, vv) = run(seconds);
+        walls.push(w);
+        v = vv;
+    }
+    walls.sort_by(f64::total_cmp);
+    let median = walls[walls.len() / 2];
+    println!(
+        "MotorCar C ABI, {seconds} s at 100 km/h, 69 N.m per motor, h = 1e-4 s: median wall {median:.3} s of {reps} -> {:.1} x real time; final v {v:.2} m/s",
+        seconds / median
+    );
+}

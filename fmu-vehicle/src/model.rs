@@ -1,0 +1,295 @@
+//! The MotorCar model behind the FMI layer: builds the vehicle at initialisation (starting
+//! at static equilibrium), integrates with fixed-step RK4 inside `doStep` (a last, shorter
+//! step covers a communication step that is not a multiple of the internal step), and writes
+//! the outputs.
+
+use crate::dynamics::{Diag, I_WORK, NQ, NY, Vehicle, dof, rk4_step};
+use crate::setup::build;
+use crate::variables::{INTEGERS, R, REALS};
+use fmi2::{Context, ModelError, StateError, StateReader, StateWriter, Values, Variable};
+
+#[derive(Debug, Clone)]
+pub struct MotorCar {
+    vehicle: Option<Box<Vehicle>>,
+    y: Vec<f64>,
+    energy0: f64,
+    h: f64,
+    /// RK4 scratch (not part of the state).
+    scratch: Box<[[f64; NY]; 5]>,
+}
+
+impl MotorCar {
+    /// The ODE state (q, q̇, Maxwell forces, work integral).
+    pub fn state(&self) -> &[f64] {
+        &self.y
+    }
+    pub fn vehicle(&self) -> Option<&Vehicle> {
+        self.vehicle.as_deref()
+    }
+
+    fn inputs(v: &Values) -> [f64; 4] {
+        [v[R::T_m1], v[R::T_m2], v[R::T_m3], v[R::T_m4]]
+    }
+
+    fn write_outputs(&self, v: &mut Values) {
+        let veh = self.vehicle.as_deref().expect("initialised");
+        let mut d = Diag::default();
+        let mut dy = [0.0; NY];
+        veh.rhs(&self.y, &Self::inputs(v), &mut dy, Some(&mut d));
+        let (q, qd) = (&self.y[..NQ], &self.y[NQ..2 * NQ]);
+        v[R::v] = qd[dof::BODY];
+        v[R::x] = q[dof::BODY];
+        (v[R::a_x], v[R::a_y], v[R::a_z]) = (d.accel[0], d.accel[1], d.accel[2]);
+        v[R::z_c] = q[dof::BODY + 2];
+        v[R::pitch_c] = q[dof::BODY + 4];
+        let om = [R::omega_m1, R::omega_m2, R::omega_m3, R::omega_m4];
+        let ow = [R::omega_w1, R::omega_w2, R::omega_w3, R::omega_w4];
+        let fm = [R::F_mesh1, R::F_mesh2, R::F_mesh3, R::F_mesh4];
+        let dm = [
+            R::delta_mesh1,
+            R::delta_mesh2,
+            R::delta_mesh3,
+            R::delta_mesh4,
+        ];
+        let km = [R::k_mesh1, R::k_mesh2, R::k_mesh3, R::k_mesh4];
+        let fa = [R::F_axial1, R::F_axial2, R::F_axial3, R::F_axial4];
+        let tc = [
+            R::T_coupling1,
+            R::T_coupling2,
+            R::T_coupling3,
+            R::T_coupling4,
+        ];
+        let tg = [
+            R::T_gear_axle1,
+            R::T_gear_axle2,
+            R::T_gear_axle3,
+            R::T_gear_axle4,
+        ];
+        let gb = [R::theta_gb1, R::theta_gb2, R::theta_gb3, R::theta_gb4];
+        let mu = [R::mu_x1, R::mu_x2, R::mu_x3, R::mu_x4];
+        let tan_bb = veh.drive.gear.beta_b.tan();
+        for j in 0..4 {
+            v[om[j]] = qd[dof::frame(j / 2) + 4] - qd[dof::rotor(j)];
+            v[ow[j]] = qd[dof::wheelset(j) + 4];
+            v[fm[j]] = d.mesh_force[j];
+            v[dm[j]] = d.mesh_deflection[j];
+            v[km[j]] = d.mesh_stiffness[j];
+            v[fa[j]] = d.mesh_force[j] * tan_bb;
+            v[tc[j]] = d.coupling[j];
+            v[tg[j]] = d.gear_axle[j];
+            v[gb[j]] = q[dof::gearbox(j)];
+            let n = d.normal[2 * j] + d.normal[2 * j + 1];
+            v[mu[j]] = if n > 0.0 {
+                (d.force_x[2 * j] + d.force_x[2 * j + 1]) / n
+            } else {
+                0.0
+            };
+        }
+        let wheel = [
+            R::N1L,
+            R::N1R,
+            R::N2L,
+            R::N2R,
+            R::N3L,
+            R::N3R,
+            R::N4L,
+            R::N4R,
+        ];
+        let nu = [
+            R::nu_x1L,
+            R::nu_x1R,
+            R::nu_x2L,
+            R::nu_x2R,
+            R::nu_x3L,
+            R::nu_x3R,
+            R::nu_x4L,
+            R::nu_x4R,
+        ];
+        let fx = [
+            R::F_x1L,
+            R::F_x1R,
+            R::F_x2L,
+            R::F_x2R,
+            R::F_x3L,
+            R::F_x3R,
+            R::F_x4L,
+            R::F_x4R,
+        ];
+        let ab = [
+            R::theta_ab1L,
+            R::theta_ab1R,
+            R::theta_ab2L,
+            R::theta_ab2R,
+            R::theta_ab3L,
+            R::theta_ab3R,
+            R::theta_ab4L,
+            R::theta_ab4R,
+        ];
+        let pz = [
+            R::F_pz1L,
+            R::F_pz1R,
+            R::F_pz2L,
+            R::F_pz2R,
+            R::F_pz3L,
+            R::F_pz3R,
+            R::F_pz4L,
+            R::F_pz4R,
+        ];
+        for i in 0..8 {
+            v[wheel[i]] = d.normal[i];
+            v[nu[i]] = d.creepage_x[i];
+            v[fx[i]] = d.force_x[i];
+            v[ab[i]] = q[dof::axle_box(i / 2, i % 2)];
+            v[pz[i]] = d.primary[i];
+        }
+        let asr = [R::F_as1L, R::F_as1R, R::F_as2L, R::F_as2R];
+        let yd = [R::F_yd1L, R::F_yd1R, R::F_yd2L, R::F_yd2R];
+        for i in 0..4 {
+            v[asr[i]] = d.air_spring[i];
+            v[yd[i]] = d.yaw_damper[i];
+        }
+        v[R::F_tr1] = d.traction_rod[0];
+        v[R::F_tr2] = d.traction_rod[1];
+        v[R::Y_w1] = q[dof::wheelset(0) + 1];
+        v[R::Psi_w1] = q[dof::wheelset(0) + 5];
+        v[R::F_res] = d.resistance;
+        v[R::P_motors] = d.motor_power;
+        v[R::E_mech] = veh.energy(&self.y) - self.energy0;
+        v[R::W_net] = self.y[I_WORK];
+    }
+}
+
+/// Velocities of a car running at `v0` without creep: every body moves forward at `v0`,
+/// wheels and gears roll at `v0/r0`, pinions and rotors turn at `−i·v0/r0`.
+pub fn running_state(veh: &Vehicle, v0: f64, y: &mut [f64]) {
+    let omega = v0 / veh.contact.r0;
+    let i = veh.drive.gear.ratio;
+    let qd = &mut y[NQ..2 * NQ];
+    qd[dof::BODY] = v0;
+    for k in 0..2 {
+        qd[dof::frame(k)] = v0;
+    }
+    for j in 0..4 {
+        qd[dof::wheelset(j)] = v0;
+        qd[dof::wheelset(j) + 4] = omega;
+        qd[dof::gear(j)] = omega;
+        qd[dof::pinion(j)] = -i * omega;
+        qd[dof::rotor(j)] = -i * omega;
+    }
+}
+
+impl fmi2::Model for MotorCar {
+    const INFO: fmi2::ModelInfo = fmi2::ModelInfo {
+        model_name: "MotorCar",
+        model_identifier: "MotorCar",
+        description: "High-speed train motor car, 66 DOF (Table 2): car body, 2 bogie frames, 4 wheelsets, 8 axle boxes, 4 gearboxes, gears, pinions and motor rotors; nonlinear suspension, time-varying helical gear mesh (ISO 6336), Hertz + Polach wheel-rail contact, running resistance Eq. (15)",
+        author: "traction-drive-fmu contributors",
+        version: env!("CARGO_PKG_VERSION"),
+        copyright: "traction-drive-fmu contributors",
+        license: "MIT OR Apache-2.0",
+        default_experiment: fmi2::DefaultExperiment {
+            start_time: 0.0,
+            stop_time: 2.0,
+            step_size: 1e-4,
+        },
+    };
+
+    fn reals() -> &'static [Variable] {
+        REALS
+    }
+    fn integers() -> &'static [Variable] {
+        INTEGERS
+    }
+    fn booleans() -> &'static [Variable] {
+        &[]
+    }
+
+    fn new() -> Self {
+        MotorCar {
+            vehicle: None,
+            y: vec![0.0; NY],
+            energy0: 0.0,
+            h: 2e-5,
+            scratch: Box::new([[0.0; NY]; 5]),
+        }
+    }
+
+    fn initialize(
+        &mut self,
+        v: &mut Values,
+        _start_time: f64,
+        _ctx: &Context,
+    ) -> Result<(), ModelError> {
+        let veh = build(v)?;
+        let v0 = v[R::v0];
+        if !v0.is_finite() {
+            return Err(ModelError::Parameter {
+                name: "v0",
+                value: v0.to_string(),
+                expected: "a finite speed".into(),
+            });
+        }
+        self.y = vec![0.0; NY];
+        running_state(&veh, v0, &mut self.y);
+        self.energy0 = veh.energy(&vec![0.0; NY]);
+        self.h = v[R::h_int];
+        self.vehicle = Some(Box::new(veh));
+        self.write_outputs(v);
+        Ok(())
+    }
+
+    fn do_step(
+        &mut self,
+        v: &mut Values,
+        t: f64,
+        h: f64,
+        _ctx: &Context,
+    ) -> Result<(), ModelError> {
+        let tm = Self::inputs(v);
+        let veh = self
+            .vehicle
+            .as_deref()
+            .expect("initialised before stepping");
+        let n = (h / self.h * (1.0 + 1e-12)).floor() as usize;
+        for _ in 0..n {
+            rk4_step(veh, &mut self.y, &tm, self.h, &mut self.scratch);
+        }
+        let rest = h - n as f64 * self.h;
+        if rest > 1e-9 * self.h {
+            rk4_step(veh, &mut self.y, &tm, rest, &mut self.scratch);
+        }
+        if let Some(i) = self.y.iter().position(|x| !x.is_finite()) {
+            let what = if i < NQ {
+                "a position"
+            } else if i < 2 * NQ {
+                "a velocity"
+            } else {
+                "a force-element state"
+            };
+            return Err(ModelError::Diverged { time: t + h, what });
+        }
+        self.write_outputs(v);
+        Ok(())
+    }
+
+    fn save(&self, w: &mut StateWriter) {
+        w.bool(self.vehicle.is_some());
+        w.f64(self.energy0);
+        w.f64s(&self.y);
+    }
+
+    fn load(&mut self, r: &mut StateReader, v: &Values) -> Result<(), StateError> {
+        let initialised = r.bool()?;
+        self.energy0 = r.f64()?;
+        r.f64s_into(&mut self.y)?;
+        self.h = v[R::h_int];
+        self.vehicle = if initialised {
+            Some(Box::new(
+                build(v).map_err(|e| StateError::Malformed(e.to_string()))?,
+            ))
+        } else {
+            None
+        };
+        Ok(())
+    }
+}

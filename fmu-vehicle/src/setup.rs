@@ -1,0 +1,531 @@
+//! Builds the [`Vehicle`] from the parameter values: checked parameters, group masses and
+//! inertias, preloads for static equilibrium, Hertz and gear constants, and the list of
+//! force elements with their attachment points (geometry of `vehicle-model.md` §3).
+
+use crate::creep::Polach;
+use crate::dynamics::{Bilinear, Contact, Drive, Element, Law, NQ, Slot, Vehicle, dof};
+use crate::gear::{Gear, GearTable};
+use crate::hertz::hertz;
+use crate::variables::{I, R};
+use fmi2::{ModelError, Values};
+
+fn invalid(name: &'static str, x: f64, expected: &str) -> ModelError {
+    ModelError::Parameter {
+        name,
+        value: x.to_string(),
+        expected: expected.into(),
+    }
+}
+
+/// Reads every real parameter, refusing non-finite values and, for the names in
+/// `POSITIVE`, values ≤ 0, and for `NON_NEGATIVE` values < 0.
+struct P<'a>(&'a Values);
+
+impl P<'_> {
+    fn pos(&self, r: R) -> Result<f64, ModelError> {
+        let x = self.0[r];
+        if x > 0.0 && x.is_finite() {
+            Ok(x)
+        } else {
+            Err(invalid(r.spec().name, x, "a finite value > 0"))
+        }
+    }
+    fn nonneg(&self, r: R) -> Result<f64, ModelError> {
+        let x = self.0[r];
+        if x >= 0.0 && x.is_finite() {
+            Ok(x)
+        } else {
+            Err(invalid(r.spec().name, x, "a finite value >= 0"))
+        }
+    }
+    fn any(&self, r: R) -> Result<f64, ModelError> {
+        let x = self.0[r];
+        if x.is_finite() {
+            Ok(x)
+        } else {
+            Err(invalid(r.spec().name, x, "a finite value"))
+        }
+    }
+    fn frac(&self, r: R) -> Result<f64, ModelError> {
+        let x = self.0[r];
+        if (0.0..=1.0).contains(&x) {
+            Ok(x)
+        } else {
+            Err(invalid(r.spec().name, x, "a value in [0, 1]"))
+        }
+    }
+}
+
+/// Geometry of wheelset `j` (0..3, front to rear): axle x, drive direction σ, bogie index.
+pub fn axle(l_c: f64, l_t: f64, j: usize) -> (f64, f64, usize) {
+    let x = [l_c + l_t, l_c - l_t, -l_c + l_t, -l_c - l_t][j];
+    let sigma = [1.0, -1.0, 1.0, -1.0][j];
+    (x, sigma, j / 2)
+}
+
+/// Static preloads and group masses derived from the parameters (vehicle-model.md §8–9).
+#[derive(Debug, Clone, Copy)]
+pub struct Statics {
+    pub frame_group_mass: f64,
+    pub frame_group_z: f64,
+    pub wheelset_group_mass: f64,
+    pub total_mass: f64,
+    pub air_spring: f64,
+    pub hanger: f64,
+    pub primary: f64,
+    pub wheel: f64,
+}
+
+pub fn statics(v: &Values) -> Statics {
+    let g = v[R::g];
+    let m_mot = v[R::m_st] + v[R::m_rot];
+    let frame_group_mass = v[R::m_f] + 2.0 * m_mot;
+    let frame_group_z = (v[R::m_f] * v[R::h_f] + 2.0 * m_mot * v[R::r0]) / frame_group_mass;
+    let wheelset_group_mass = v[R::m_w] + 2.0 * v[R::m_ab] + v[R::m_gb];
+    let total_mass = v[R::m_c] + 2.0 * frame_group_mass + 4.0 * wheelset_group_mass;
+    let air_spring = v[R::m_c] * g / 4.0;
+    let hanger = v[R::m_gb] * g * v[R::e_gb] / v[R::L_h];
+    let primary = (v[R::m_c] * g / 2.0 + frame_group_mass * g + 2.0 * hanger) / 4.0;
+    Statics {
+        frame_group_mass,
+        frame_group_z,
+        wheelset_group_mass,
+        total_mass,
+        air_spring,
+        hanger,
+        primary,
+        wheel: total_mass * g / 8.0,
+    }
+}
+
+pub fn gear_table(v: &Values) -> GearTable {
+    GearTable {
+        z_pinion: v[R::z_p],
+        z_gear: v[R::z_g],
+        x_pinion: v[R::x_pin],
+        x_gear: v[R::x_gear],
+        module: v[R::m_n],
+        width: v[R::b_gear],
+        helix: v[R::beta],
+        pressure_angle: v[R::alpha_n],
+        young: v[R::E_gear],
+        c_m: v[R::C_M],
+        dedendum: v[R::h_fP],
+    }
+}
+
+pub fn polach(v: &Values) -> Polach {
+    if v[I::adhesion] == 1 {
+        Polach {
+            k_a: v[R::kA_wet],
+            k_s: v[R::kS_wet],
+            mu0: v[R::mu0_wet],
+            a_inf: v[R::A_wet],
+            b: v[R::B_wet],
+        }
+    } else {
+        Polach {
+            k_a: v[R::kA_dry],
+            k_s: v[R::kS_dry],
+            mu0: v[R::mu0_dry],
+            a_inf: v[R::A_dry],
+            b: v[R::B_dry],
+        }
+    }
+}
+
+pub fn build(v: &Values) -> Result<Vehicle, ModelError> {
+    let p = P(v);
+    // Every parameter must be finite; masses, inertias, stiffnesses, lengths positive.
+    const POSITIVE: &[R] = &[
+        R::r0,
+        R::b0,
+        R::l_t,
+        R::l_c,
+        R::y_p,
+        R::y_as,
+        R::y_sv,
+        R::y_yd,
+        R::h_c,
+        R::h_f,
+        R::h_as,
+        R::h_p,
+        R::x_arm,
+        R::h_sec,
+        R::L_h,
+        R::m_c,
+        R::Ixx_c,
+        R::Iyy_c,
+        R::Izz_c,
+        R::m_f,
+        R::Ixx_f,
+        R::Iyy_f,
+        R::Izz_f,
+        R::m_w,
+        R::Ixx_w,
+        R::J_w,
+        R::Izz_w,
+        R::m_ab,
+        R::J_ab,
+        R::m_st,
+        R::m_rot,
+        R::J_rot,
+        R::m_gb,
+        R::J_gb,
+        R::J_p,
+        R::J_g,
+        R::kz_p,
+        R::vk_p,
+        R::kx_p,
+        R::ky_p,
+        R::kz_as,
+        R::kxy_as,
+        R::vk_sv,
+        R::F_lat,
+        R::k_yd,
+        R::c_yd,
+        R::F_yd,
+        R::c_yd2,
+        R::k1_stop,
+        R::k_ar,
+        R::k_tr,
+        R::k_c,
+        R::k_h,
+        R::k_gw,
+        R::z_p,
+        R::z_g,
+        R::m_n,
+        R::b_gear,
+        R::beta,
+        R::alpha_n,
+        R::E_gear,
+        R::C_M,
+        R::h_fP,
+        R::R_rail,
+        R::E_wr,
+        R::C11,
+        R::C22,
+        R::v_eps,
+        R::g,
+        R::h_int,
+        R::c_lat,
+        R::mu0_dry,
+        R::mu0_wet,
+    ];
+    const NON_NEGATIVE: &[R] = &[
+        R::e_gb,
+        R::cz_p,
+        R::cz_p2,
+        R::c_sv,
+        R::c_sv2,
+        R::c_lat2,
+        R::gap_stop,
+        R::k3_stop,
+        R::c_c,
+        R::c_h,
+        R::c_gw,
+        R::c_mesh,
+        R::backlash,
+        R::lambda,
+        R::kA_dry,
+        R::kS_dry,
+        R::B_dry,
+        R::kA_wet,
+        R::kS_wet,
+        R::B_wet,
+        R::res_a,
+        R::res_b,
+        R::res_c,
+    ];
+    for &r in POSITIVE {
+        p.pos(r)?;
+    }
+    for &r in NON_NEGATIVE {
+        p.nonneg(r)?;
+    }
+    for r in [R::y_d, R::phi0] {
+        p.any(r)?;
+    }
+    for r in [R::A_dry, R::A_wet, R::nu_wr] {
+        p.frac(r)?;
+    }
+    if p.pos(R::h_int)? > 1e-3 {
+        return Err(invalid("h_int", v[R::h_int], "a value in (0, 1e-3] s"));
+    }
+    let adhesion = v[I::adhesion];
+    if !(0..=1).contains(&adhesion) {
+        return Err(ModelError::Parameter {
+            name: "adhesion",
+            value: adhesion.to_string(),
+            expected: "0 (dry) or 1 (wet)".into(),
+        });
+    }
+    let gear = Gear::new(&gear_table(v));
+    if !(gear.eps_alpha > 1.0 && gear.eps_alpha.is_finite() && gear.k_mean > 0.0) {
+        return Err(ModelError::Other(format!(
+            "gear parameters give a transverse contact ratio {:.3} (must exceed 1) and mesh stiffness {:.3e} N/m",
+            gear.eps_alpha, gear.k_mean
+        )));
+    }
+
+    let st = statics(v);
+    let g = v[R::g];
+    let (r0, l_c, l_t) = (v[R::r0], v[R::l_c], v[R::l_t]);
+    let a_gear = gear.centre_distance;
+    let m_mot = v[R::m_st] + v[R::m_rot];
+
+    // Diagonal mass matrix.
+    let mut mass = [0.0; NQ];
+    mass[..6].copy_from_slice(&[
+        v[R::m_c],
+        v[R::m_c],
+        v[R::m_c],
+        v[R::Ixx_c],
+        v[R::Iyy_c],
+        v[R::Izz_c],
+    ]);
+    let zf = st.frame_group_z;
+    let dzf = v[R::h_f] - zf;
+    let dzm = r0 - zf;
+    let dxm = l_t - a_gear; // motor axis from the bogie centre
+    let frame_i = [
+        v[R::Ixx_f] + v[R::m_f] * dzf * dzf + 2.0 * m_mot * dzm * dzm,
+        v[R::Iyy_f] + v[R::m_f] * dzf * dzf + 2.0 * m_mot * (dxm * dxm + dzm * dzm),
+        v[R::Izz_f] + 2.0 * m_mot * dxm * dxm,
+    ];
+    for k in 0..2 {
+        let f = dof::frame(k);
+        mass[f..f + 6].copy_from_slice(&[
+            st.frame_group_mass,
+            st.frame_group_mass,
+            st.frame_group_mass,
+            frame_i[0],
+            frame_i[1],
+            frame_i[2],
+        ]);
+    }
+    let (y_p, y_d, e_gb) = (v[R::y_p], v[R::y_d], v[R::e_gb]);
+    let mw = st.wheelset_group_mass;
+    let ix = v[R::Ixx_w] + 2.0 * v[R::m_ab] * y_p * y_p + v[R::m_gb] * y_d * y_d;
+    let iz = v[R::Izz_w] + 2.0 * v[R::m_ab] * y_p * y_p + v[R::m_gb] * (e_gb * e_gb + y_d * y_d);
+    for j in 0..4 {
+        let w = dof::wheelset(j);
+        mass[w..w + 6].copy_from_slice(&[mw, mw, mw, ix, v[R::J_w], iz]);
+        mass[dof::axle_box(j, 0)] = v[R::J_ab];
+        mass[dof::axle_box(j, 1)] = v[R::J_ab];
+        mass[dof::gearbox(j)] = v[R::J_gb];
+        mass[dof::gear(j)] = v[R::J_g];
+        mass[dof::pinion(j)] = v[R::J_p];
+        mass[dof::rotor(j)] = v[R::J_rot];
+    }
+
+    let body_ref = [0.0, 0.0, v[R::h_c]];
+    let body = |pt: [f64; 3]| Vehicle::attach_body(dof::BODY, pt, body_ref);
+    let frame_ref = |k: usize| [[l_c, -l_c][k], 0.0, zf];
+    let frame = |k: usize, pt: [f64; 3]| Vehicle::attach_body(dof::frame(k), pt, frame_ref(k));
+    let mut el = Vec::new();
+    let primary_damper = Bilinear {
+        c1: v[R::cz_p],
+        vk: v[R::vk_p],
+        c2: v[R::cz_p2],
+    };
+    let sides = [(0usize, 1.0f64), (1, -1.0)];
+    for j in 0..4 {
+        let (x, sigma, k) = axle(l_c, l_t, j);
+        let w_ref = [x, 0.0, r0];
+        for (side, s) in sides {
+            let ab = dof::axle_box(j, side);
+            let pc = [x, y_p * s, v[R::h_p]];
+            el.push(Element {
+                i: Vehicle::attach_slaved(j, ab, pc, w_ref),
+                j: frame(k, pc),
+                law: Law::Axis {
+                    axis: 2,
+                    k: v[R::kz_p],
+                    f0: st.primary,
+                    damper: primary_damper,
+                },
+                slot: Slot::Primary(2 * j + side),
+            });
+            let pa = [x - v[R::x_arm] * sigma, y_p * s, r0];
+            el.push(Element {
+                i: Vehicle::attach_slaved(j, ab, pa, w_ref),
+                j: frame(k, pa),
+                law: Law::Spring {
+                    k: [v[R::kx_p], v[R::ky_p], v[R::kx_p]],
+                    f0: [0.0; 3],
+                    c: [0.0; 3],
+                },
+                slot: Slot::None,
+            });
+        }
+        let ph = [x - v[R::L_h] * sigma, y_d, r0];
+        el.push(Element {
+            i: frame(k, ph),
+            j: Vehicle::attach_slaved(j, dof::gearbox(j), ph, w_ref),
+            law: Law::Axis {
+                axis: 2,
+                k: v[R::k_h],
+                f0: st.hanger,
+                damper: Bilinear::linear(v[R::c_h]),
+            },
+            slot: Slot::None,
+        });
+        let pg = [x - e_gb * sigma, y_d, r0];
+        let gearbox = Vehicle::attach_slaved(j, dof::gearbox(j), pg, w_ref);
+        el.push(Element {
+            i: gearbox,
+            j: gearbox,
+            law: Law::Constant {
+                f: [0.0, 0.0, -v[R::m_gb] * g],
+            },
+            slot: Slot::None,
+        });
+    }
+    let sv_damper = Bilinear {
+        c1: v[R::c_sv],
+        vk: v[R::vk_sv],
+        c2: v[R::c_sv2],
+    };
+    let lat_damper = Bilinear {
+        c1: v[R::c_lat],
+        vk: v[R::F_lat] / v[R::c_lat],
+        c2: v[R::c_lat2],
+    };
+    let yaw_damper = Bilinear {
+        c1: v[R::c_yd],
+        vk: v[R::F_yd] / v[R::c_yd],
+        c2: v[R::c_yd2],
+    };
+    for k in 0..2 {
+        let xk = [l_c, -l_c][k];
+        for (side, s) in sides {
+            let pa = [xk, v[R::y_as] * s, v[R::h_as]];
+            el.push(Element {
+                i: frame(k, pa),
+                j: body(pa),
+                law: Law::Spring {
+                    k: [v[R::kxy_as], v[R::kxy_as], v[R::kz_as]],
+                    f0: [0.0, 0.0, st.air_spring],
+                    c: [0.0; 3],
+                },
+                slot: Slot::AirSpring(2 * k + side),
+            });
+            let pd = [xk, v[R::y_sv] * s, v[R::h_as]];
+            el.push(Element {
+                i: frame(k, pd),
+                j: body(pd),
+                law: Law::Axis {
+                    axis: 2,
+                    k: 0.0,
+                    f0: 0.0,
+                    damper: sv_damper,
+                },
+                slot: Slot::None,
+            });
+            let py = [xk, v[R::y_yd] * s, v[R::h_sec]];
+            el.push(Element {
+                i: frame(k, py),
+                j: body(py),
+                law: Law::Maxwell {
+                    axis: 0,
+                    slot: 2 * k + side,
+                    ks: v[R::k_yd],
+                    damper: yaw_damper,
+                },
+                slot: Slot::YawDamper(2 * k + side),
+            });
+        }
+        let pc = [xk, 0.0, v[R::h_sec]];
+        el.push(Element {
+            i: frame(k, pc),
+            j: body(pc),
+            law: Law::Axis {
+                axis: 1,
+                k: 0.0,
+                f0: 0.0,
+                damper: lat_damper,
+            },
+            slot: Slot::None,
+        });
+        el.push(Element {
+            i: frame(k, pc),
+            j: body(pc),
+            law: Law::Stop {
+                axis: 1,
+                gap: v[R::gap_stop],
+                k1: v[R::k1_stop],
+                k3: v[R::k3_stop],
+            },
+            slot: Slot::None,
+        });
+        el.push(Element {
+            i: frame(k, pc),
+            j: body(pc),
+            law: Law::Axis {
+                axis: 0,
+                k: v[R::k_tr],
+                f0: 0.0,
+                damper: Bilinear::NONE,
+            },
+            slot: Slot::TractionRod(k),
+        });
+    }
+
+    let (young, nu) = (v[R::E_wr], v[R::nu_wr]);
+    let hz = hertz(
+        1.0 / (2.0 * r0),
+        1.0 / (2.0 * v[R::R_rail]),
+        young,
+        nu,
+        st.wheel,
+    );
+    let contact = Contact {
+        lambda: v[R::lambda],
+        b0: v[R::b0],
+        r0,
+        c_hertz: st.wheel / hz.delta.powf(1.5),
+        delta0: hz.delta,
+        inv_sqrt_delta0: 1.0 / hz.delta.sqrt(),
+        n0: st.wheel,
+        a0: hz.a,
+        b0_semi: hz.b,
+        shear: young / (2.0 * (1.0 + nu)),
+        c11: v[R::C11],
+        c22: v[R::C22],
+        v_eps: v[R::v_eps],
+        polach: polach(v),
+    };
+    let drive = Drive {
+        gear,
+        z_pinion: v[R::z_p],
+        c_mesh: v[R::c_mesh],
+        half_backlash: 0.5 * v[R::backlash],
+        phi0: v[R::phi0],
+        k_c: v[R::k_c],
+        c_c: v[R::c_c],
+        k_gw: v[R::k_gw],
+        c_gw: v[R::c_gw],
+    };
+    let mut weights = vec![(dof::BODY + 2, v[R::m_c] * g)];
+    for k in 0..2 {
+        weights.push((dof::frame(k) + 2, st.frame_group_mass * g));
+    }
+    for j in 0..4 {
+        weights.push((dof::wheelset(j) + 2, (mw - v[R::m_gb]) * g));
+    }
+    // Eq. (15) with v in m/s: w = a + b (3.6 v) + c (3.6 v)².
+    let resistance = [v[R::res_a], v[R::res_b] * 3.6, v[R::res_c] * 3.6 * 3.6];
+    Ok(Vehicle {
+        mass,
+        elements: el,
+        contact,
+        drive,
+        k_ar: v[R::k_ar],
+        weights,
+        gravity: g,
+        resistance,
+        total_mass: st.total_mass,
+        spin_inertia: [v[R::J_w], v[R::J_g]],
+    })
+}

@@ -1,0 +1,78 @@
+//! A safe driver for MotorCar instances in tests (through the same `Instance` as the C ABI).
+#![allow(dead_code)]
+
+use fmi2::instance::Instance;
+use fmi2::{Kind, Logger, Values};
+use fmu_vehicle::MotorCar;
+use fmu_vehicle::variables::{I, R};
+
+pub struct Car {
+    pub inst: Instance<MotorCar>,
+    pub h: f64,
+}
+
+impl Car {
+    pub fn instantiated() -> Car {
+        let logger = Logger::new(None, std::ptr::null_mut(), "test", false);
+        let guid = fmi2::guid::guid::<MotorCar>();
+        let mut inst = Instance::new(logger, true, &guid, None).expect("instantiate");
+        inst.setup_experiment(0.0, None).unwrap();
+        inst.enter_initialization_mode().unwrap();
+        Car { inst, h: 1e-4 }
+    }
+    pub fn new(reals: &[(R, f64)], ints: &[(I, i32)]) -> Car {
+        let mut c = Car::instantiated();
+        for &(r, x) in reals {
+            c.set(r, x);
+        }
+        for &(i, x) in ints {
+            c.inst
+                .set("fmi2SetInteger", Kind::Integer, &[i.vr()], &[x], |v| {
+                    &mut v.integers
+                })
+                .unwrap();
+        }
+        c.inst.exit_initialization_mode().expect("valid parameters");
+        c
+    }
+    pub fn set(&mut self, r: R, x: f64) {
+        self.inst
+            .set("fmi2SetReal", Kind::Real, &[r.vr()], &[x], |v| &mut v.reals)
+            .unwrap();
+    }
+    pub fn torque(&mut self, t: f64) {
+        for r in [R::T_m1, R::T_m2, R::T_m3, R::T_m4] {
+            self.set(r, t);
+        }
+    }
+    pub fn get(&self, r: R) -> f64 {
+        self.inst.values()[r]
+    }
+    pub fn step(&mut self) {
+        let t = self.inst.time();
+        self.inst.do_step(t, self.h).expect("step");
+    }
+    pub fn run(&mut self, duration: f64, mut f: impl FnMut(&Car)) {
+        let n = (duration / self.h).round() as usize;
+        for _ in 0..n {
+            self.step();
+            f(self);
+        }
+    }
+    pub fn state(&self) -> &[f64] {
+        self.inst.model().state()
+    }
+}
+
+/// The default parameter values.
+pub fn defaults() -> Values {
+    Values::from_start(
+        fmu_vehicle::variables::REALS,
+        fmu_vehicle::variables::INTEGERS,
+        &[],
+    )
+}
+
+pub fn start(r: R) -> f64 {
+    defaults()[r]
+}

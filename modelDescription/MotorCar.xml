@@ -1,0 +1,947 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="MotorCar" guid="{082eb641-a1bd-dd54-2818-1630f2d03403}" description="High-speed train motor car, 66 DOF (Table 2): car body, 2 bogie frames, 4 wheelsets, 8 axle boxes, 4 gearboxes, gears, pinions and motor rotors; nonlinear suspension, time-varying helical gear mesh (ISO 6336), Hertz + Polach wheel-rail contact, running resistance Eq. (15)" author="traction-drive-fmu contributors" version="0.1.0" copyright="traction-drive-fmu contributors" license="MIT OR Apache-2.0" generationTool="fmi2 export layer (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="MotorCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+      <DisplayUnit name="%" factor="100.0" offset="0.0"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+      <DisplayUnit name="ms" factor="1000.0" offset="0.0"/>
+      <DisplayUnit name="us" factor="1000000.0" offset="0.0"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000.0" offset="0.0"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="km/h" factor="3.6" offset="0.0"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+      <DisplayUnit name="t" factor="0.001" offset="0.0"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+      <DisplayUnit name="kN" factor="0.001" offset="0.0"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="kN.m" factor="0.001" offset="0.0"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+      <DisplayUnit name="MN/m" factor="1e-6" offset="0.0"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+      <DisplayUnit name="kN.s/m" factor="0.001" offset="0.0"/>
+    </Unit>
+    <Unit name="N.m/rad">
+      <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+    </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232" offset="0.0"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="rpm" factor="9.549296585513721" offset="0.0"/>
+    </Unit>
+    <Unit name="W">
+      <BaseUnit kg="1" m="2" s="-3"/>
+      <DisplayUnit name="kW" factor="0.001" offset="0.0"/>
+      <DisplayUnit name="MW" factor="1e-6" offset="0.0"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="GPa" factor="1e-9" offset="0.0"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="kJ" factor="0.001" offset="0.0"/>
+    </Unit>
+    <Unit name="N/m3">
+      <BaseUnit kg="1" m="-2" s="-2"/>
+    </Unit>
+    <Unit name="s/m">
+      <BaseUnit m="-1" s="1"/>
+    </Unit>
+    <Unit name="N/t">
+      <BaseUnit m="1" s="-2" factor="0.001"/>
+    </Unit>
+    <Unit name="N.h/(t.km)">
+      <BaseUnit s="-1" factor="0.0036"/>
+    </Unit>
+    <Unit name="N.h2/(t.km2)">
+      <BaseUnit m="-1" factor="0.01296"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Errors: invalid arguments, call sequence, parameters, inputs, divergence"/>
+    <Category name="logStatusWarning" description="Warnings: questionable but admissible values"/>
+    <Category name="logCalls" description="Every FMI function call with its arguments"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="2.0" stepSize="0.0001"/>
+  <ModelVariables>
+    <ScalarVariable name="r0" valueReference="0" description="Rolling radius of the wheels (860 mm worn LMA wheel). [S][P] 153.7 rad/s rotor = 100 km/h" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.43"/>
+    </ScalarVariable>
+    <ScalarVariable name="b0" valueReference="1" description="Half distance of the wheel-rail contact points. [S]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.7465"/>
+    </ScalarVariable>
+    <ScalarVariable name="l_t" valueReference="2" description="Half wheelbase of a bogie. [S]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="l_c" valueReference="3" description="Half distance of the bogie centres. [S]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="8.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_p" valueReference="4" description="Lateral semi-spacing of the primary springs. [S]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_as" valueReference="5" description="Lateral semi-spacing of the air springs. [S]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_sv" valueReference="6" description="Lateral semi-spacing of the secondary vertical dampers. [S]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.32"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_yd" valueReference="7" description="Lateral semi-spacing of the anti-yaw dampers. [S]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.35"/>
+    </ScalarVariable>
+    <ScalarVariable name="h_c" valueReference="8" description="Car body CoG height above rail. [S]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.7"/>
+    </ScalarVariable>
+    <ScalarVariable name="h_f" valueReference="9" description="Bogie frame CoG height above rail (without motors). [S]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="h_as" valueReference="10" description="Air spring and secondary vertical damper height above rail. [S]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.76"/>
+    </ScalarVariable>
+    <ScalarVariable name="h_p" valueReference="11" description="Primary coil spring top / damper height above rail. [E] vehicle-model.md" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.78"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_arm" valueReference="12" description="Longitudinal offset of the primary arm node from the axle, towards the bogie centre. [E]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.48"/>
+    </ScalarVariable>
+    <ScalarVariable name="h_sec" valueReference="13" description="Height of lateral damper, bump stop, traction rod and anti-yaw dampers above rail. [E]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.6"/>
+    </ScalarVariable>
+    <ScalarVariable name="L_h" valueReference="14" description="Distance of the gearbox hanger rod from the axle, towards the bogie centre. [E]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="e_gb" valueReference="15" description="Longitudinal offset of the gearbox CoG from the axle, towards the bogie centre. [E]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.18"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_d" valueReference="16" description="Lateral offset of the drive line (gear, pinion, motor, hanger) from the track centre. [E] symmetric default; real 0.4-0.5 m" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="m_c" valueReference="17" description="Car body mass. [S] (35.1 t reproduces the paper&apos;s 29.3 s)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" displayUnit="t" start="37200.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Ixx_c" valueReference="18" description="Car body roll inertia. [S]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="107600.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Iyy_c" valueReference="19" description="Car body pitch inertia. [S]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="1427000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Izz_c" valueReference="20" description="Car body yaw inertia. [S]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="1403000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="m_f" valueReference="21" description="Bogie frame mass without motors. [S]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="2700.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Ixx_f" valueReference="22" description="Bogie frame roll inertia. [S]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="2190.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Iyy_f" valueReference="23" description="Bogie frame pitch inertia. [S]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="1480.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Izz_f" valueReference="24" description="Bogie frame yaw inertia. [S]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="2700.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="m_w" valueReference="25" description="Wheelset mass. [S]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="1935.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Ixx_w" valueReference="26" description="Wheelset roll inertia. [S]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="950.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="J_w" valueReference="27" description="Wheelset spin inertia. [S]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="150.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Izz_w" valueReference="28" description="Wheelset yaw inertia. [S]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="950.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="m_ab" valueReference="29" description="Axle box mass (each of eight). [E]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="150.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="J_ab" valueReference="30" description="Axle box pitch inertia about the axle. [E]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="4.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="m_st" valueReference="31" description="Motor stator mass (bolted to the frame). [E]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="470.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="m_rot" valueReference="32" description="Motor rotor mass. [E]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="180.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="J_rot" valueReference="33" description="Motor rotor inertia about its axis. [E] 1.5-4" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="2.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="m_gb" valueReference="34" description="Gearbox housing mass including the pinion. [E]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="450.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="J_gb" valueReference="35" description="Gearbox housing pitch inertia about the axle. [E]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="45.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="J_p" valueReference="36" description="Pinion inertia. [E] from the gear geometry" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="J_g" valueReference="37" description="Gear inertia. [E] from the gear geometry" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="3.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="kz_p" valueReference="38" description="Primary vertical (coil) stiffness per axle box. [M]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="MN/m" start="1176000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cz_p" valueReference="39" description="Primary vertical damper, first slope per axle box. [M]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="19600.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vk_p" valueReference="40" description="Primary damper knee velocity. [E]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="cz_p2" valueReference="41" description="Primary damper slope above the knee. [E]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="5000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="kx_p" valueReference="42" description="Primary longitudinal (and radial arm-node vertical) stiffness per axle box. [M]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="MN/m" start="13700000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ky_p" valueReference="43" description="Primary lateral stiffness per axle box. [M]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="MN/m" start="6500000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="kz_as" valueReference="44" description="Air spring vertical stiffness per spring. [S]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="MN/m" start="240000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="kxy_as" valueReference="45" description="Air spring longitudinal and lateral stiffness per spring. [E]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="MN/m" start="180000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="c_sv" valueReference="46" description="Secondary vertical damper, first slope. [E]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="40000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vk_sv" valueReference="47" description="Secondary vertical damper knee velocity. [E]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="c_sv2" valueReference="48" description="Secondary vertical damper slope above the knee. [E]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="c_lat" valueReference="49" description="Secondary lateral damper, first slope. [E]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="45000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_lat" valueReference="50" description="Secondary lateral damper blow-off force. [E]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="c_lat2" valueReference="51" description="Secondary lateral damper slope above blow-off. [E]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="k_yd" valueReference="52" description="Anti-yaw damper series (Maxwell) stiffness. [S]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="MN/m" start="10000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="c_yd" valueReference="53" description="Anti-yaw damper first slope. [S]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="300000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_yd" valueReference="54" description="Anti-yaw damper unloading force. [S]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="3000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="c_yd2" valueReference="55" description="Anti-yaw damper slope after unloading. [S]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="20000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="gap_stop" valueReference="56" description="Lateral bump stop clearance. [E]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.025"/>
+    </ScalarVariable>
+    <ScalarVariable name="k1_stop" valueReference="57" description="Lateral bump stop linear stiffness. [E]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="k3_stop" valueReference="58" description="Lateral bump stop cubic stiffness (50 kN at 20 mm). [E]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m3" start="3750000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="k_ar" valueReference="59" description="Anti-roll bar stiffness per bogie. [E]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" start="2500000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="k_tr" valueReference="60" description="Traction rod (body-bogie, longitudinal) stiffness per bogie. [E]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="MN/m" start="8000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="k_c" valueReference="61" description="Flexible coupling rotor-pinion torsional stiffness. [E]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" start="2000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="c_c" valueReference="62" description="Flexible coupling torsional damping. [E]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" start="300.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="k_h" valueReference="63" description="Gearbox hanger rod stiffness. [E]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="MN/m" start="10000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="c_h" valueReference="64" description="Gearbox hanger rod damping. [E]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="k_gw" valueReference="65" description="Gear-axle restraint torsional stiffness (stiff press fit). [E] vehicle-model.md 40 x k_m rb2^2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" start="3000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="c_gw" valueReference="66" description="Gear-axle restraint torsional damping (5 %). [E]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" start="9400.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="c_mesh" valueReference="67" description="Gear mesh damping along the line of action. [P] Table 1 (unit read as N.s/m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="5000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="backlash" valueReference="68" description="Gear backlash (dead zone of the mesh deflection, total). [P] Table 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi0" valueReference="69" description="Initial mesh phase (fraction of a base pitch). [E]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="z_p" valueReference="70" description="Pinion teeth. [P] Table 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="29.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="z_g" valueReference="71" description="Gear teeth. [P] Table 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="69.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_pin" valueReference="72" description="Pinion profile shift coefficient. [P] Table 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_gear" valueReference="73" description="Gear profile shift coefficient. [P] Table 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.015"/>
+    </ScalarVariable>
+    <ScalarVariable name="m_n" valueReference="74" description="Normal module. [P] Table 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.007"/>
+    </ScalarVariable>
+    <ScalarVariable name="b_gear" valueReference="75" description="Face width. [P] Table 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.07"/>
+    </ScalarVariable>
+    <ScalarVariable name="beta" valueReference="76" description="Helix angle (20 deg). [P] Table 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="alpha_n" valueReference="77" description="Normal pressure angle of the basic rack (20 deg). [E] standard rack assumed" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="E_gear" valueReference="78" description="Young&apos;s modulus of the gears. [P] Table 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" start="200000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="C_M" valueReference="79" description="ISO 6336-1 correction factor C_M, read as the paper&apos;s &apos;teeth stiffness ratio&apos;. [P] Table 1 / [E] reading" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="h_fP" valueReference="80" description="Basic rack dedendum over module. [E] standard rack" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="lambda" valueReference="81" description="Equivalent conicity of the wheel profile. [M] 0.025-0.15" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="R_rail" valueReference="82" description="Rail crown radius (CHN60). [S]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="E_wr" valueReference="83" description="Young&apos;s modulus of wheel and rail. [S]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" start="206000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="nu_wr" valueReference="84" description="Poisson&apos;s ratio of wheel and rail. [S]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="C11" valueReference="85" description="Kalker coefficient C11 at a/b = 1.27. [S]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="4.561"/>
+    </ScalarVariable>
+    <ScalarVariable name="C22" valueReference="86" description="Kalker coefficient C22 at a/b = 1.27. [S]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="4.095"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_eps" valueReference="87" description="Creepage regularisation speed: creepage = slip / sqrt(V^2 + v_eps^2). [E]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="kA_dry" valueReference="88" description="Polach k_A, dry rail. [M] Polach 2005 dry" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="kS_dry" valueReference="89" description="Polach k_S, dry rail. [M] Polach 2005 dry" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.4"/>
+    </ScalarVariable>
+    <ScalarVariable name="mu0_dry" valueReference="90" description="Polach maximum friction mu0, dry rail. [M] Polach 2005 dry" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.55"/>
+    </ScalarVariable>
+    <ScalarVariable name="A_dry" valueReference="91" description="Polach ratio of limit friction to mu0, dry rail. [M] Polach 2005 dry" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.4"/>
+    </ScalarVariable>
+    <ScalarVariable name="B_dry" valueReference="92" description="Polach friction decrease with slip speed, dry rail. [M] Polach 2005 dry" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s/m" start="0.6"/>
+    </ScalarVariable>
+    <ScalarVariable name="kA_wet" valueReference="93" description="Polach k_A, wet rail. [M] Polach 2005 wet" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="kS_wet" valueReference="94" description="Polach k_S, wet rail. [M] Polach 2005 wet" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="mu0_wet" valueReference="95" description="Polach maximum friction mu0, wet rail. [M] Polach 2005 wet" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="A_wet" valueReference="96" description="Polach ratio of limit friction to mu0, wet rail. [M] Polach 2005 wet" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.4"/>
+    </ScalarVariable>
+    <ScalarVariable name="B_wet" valueReference="97" description="Polach friction decrease with slip speed, wet rail. [M] Polach 2005 wet" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s/m" start="0.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="res_a" valueReference="98" description="Running resistance Eq. (15), constant term, N per tonne. [P]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/t" start="8.63"/>
+    </ScalarVariable>
+    <ScalarVariable name="res_b" valueReference="99" description="Running resistance Eq. (15), linear term, N per tonne per km/h. [P]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.h/(t.km)" start="0.07295"/>
+    </ScalarVariable>
+    <ScalarVariable name="res_c" valueReference="100" description="Running resistance Eq. (15), quadratic term, N per tonne per (km/h)^2. [P]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.h2/(t.km2)" start="0.00112"/>
+    </ScalarVariable>
+    <ScalarVariable name="g" valueReference="101" description="Gravitational acceleration. [S]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" start="9.81"/>
+    </ScalarVariable>
+    <ScalarVariable name="v0" valueReference="102" description="Initial forward speed of the whole car (all bodies, wheels rolling without creep, drive train turning accordingly), m/s; 0 = start at rest as in the paper. [E]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" displayUnit="km/h" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="h_int" valueReference="103" description="Fixed internal RK4 step of the integrator, s. [E] vehicle-model.md section 10: 5e-5 s keeps the 1.6 kHz pinion-on-mesh mode accurate (12 steps a period) and the creep law stable; 2e-5 s gives the same results to 1e-5" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" displayUnit="us" start="5e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_m1" valueReference="104" description="Motor 1 air-gap torque on its rotor, N.m, positive = traction (acts -T_m about +y on the rotor, +T_m on the bogie frame)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_m2" valueReference="105" description="Motor 2 air-gap torque on its rotor, N.m, positive = traction (acts -T_m about +y on the rotor, +T_m on the bogie frame)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_m3" valueReference="106" description="Motor 3 air-gap torque on its rotor, N.m, positive = traction (acts -T_m about +y on the rotor, +T_m on the bogie frame)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_m4" valueReference="107" description="Motor 4 air-gap torque on its rotor, N.m, positive = traction (acts -T_m about +y on the rotor, +T_m on the bogie frame)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="v" valueReference="108" description="Car body forward speed, m/s, positive = running direction" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="x" valueReference="109" description="Distance run by the car body, m" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_x" valueReference="110" description="Car body longitudinal acceleration at its CoG, m/s2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_y" valueReference="111" description="Car body lateral acceleration at its CoG, m/s2, positive = left" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_z" valueReference="112" description="Car body vertical acceleration at its CoG, m/s2, positive = up" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="z_c" valueReference="113" description="Car body bounce from static equilibrium, m, positive = up" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="pitch_c" valueReference="114" description="Car body pitch, rad, positive = nose down" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_m1" valueReference="115" description="Rotor 1 angular velocity relative to its stator (frame), rad/s, positive = forward running (motor sense)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_m2" valueReference="116" description="Rotor 2 angular velocity relative to its stator (frame), rad/s, positive = forward running (motor sense)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_m3" valueReference="117" description="Rotor 3 angular velocity relative to its stator (frame), rad/s, positive = forward running (motor sense)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_m4" valueReference="118" description="Rotor 4 angular velocity relative to its stator (frame), rad/s, positive = forward running (motor sense)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_w1" valueReference="119" description="Wheelset 1 spin velocity, rad/s, positive = forward rolling" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_w2" valueReference="120" description="Wheelset 2 spin velocity, rad/s, positive = forward rolling" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_w3" valueReference="121" description="Wheelset 3 spin velocity, rad/s, positive = forward rolling" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_w4" valueReference="122" description="Wheelset 4 spin velocity, rad/s, positive = forward rolling" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <ScalarVariable name="N1L" valueReference="123" description="Wheel-rail normal force, wheelset 1 left wheel, N" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="N1R" valueReference="124" description="Wheel-rail normal force, wheelset 1 right wheel, N" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="N2L" valueReference="125" description="Wheel-rail normal force, wheelset 2 left wheel, N" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="N2R" valueReference="126" description="Wheel-rail normal force, wheelset 2 right wheel, N" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="N3L" valueReference="127" description="Wheel-rail normal force, wheelset 3 left wheel, N" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="N3R" valueReference="128" description="Wheel-rail normal force, wheelset 3 right wheel, N" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="N4L" valueReference="129" description="Wheel-rail normal force, wheelset 4 left wheel, N" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="N4R" valueReference="130" description="Wheel-rail normal force, wheelset 4 right wheel, N" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="nu_x1L" valueReference="131" description="Longitudinal creepage, wheelset 1 left wheel (slip velocity over regularised speed), positive = wheel sliding backwards relative to rolling (braking)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="nu_x1R" valueReference="132" description="Longitudinal creepage, wheelset 1 right wheel (slip velocity over regularised speed), positive = wheel sliding backwards relative to rolling (braking)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="nu_x2L" valueReference="133" description="Longitudinal creepage, wheelset 2 left wheel (slip velocity over regularised speed), positive = wheel sliding backwards relative to rolling (braking)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="nu_x2R" valueReference="134" description="Longitudinal creepage, wheelset 2 right wheel (slip velocity over regularised speed), positive = wheel sliding backwards relative to rolling (braking)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="nu_x3L" valueReference="135" description="Longitudinal creepage, wheelset 3 left wheel (slip velocity over regularised speed), positive = wheel sliding backwards relative to rolling (braking)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="nu_x3R" valueReference="136" description="Longitudinal creepage, wheelset 3 right wheel (slip velocity over regularised speed), positive = wheel sliding backwards relative to rolling (braking)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="nu_x4L" valueReference="137" description="Longitudinal creepage, wheelset 4 left wheel (slip velocity over regularised speed), positive = wheel sliding backwards relative to rolling (braking)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="nu_x4R" valueReference="138" description="Longitudinal creepage, wheelset 4 right wheel (slip velocity over regularised speed), positive = wheel sliding backwards relative to rolling (braking)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_x1L" valueReference="139" description="Longitudinal creep force on wheelset 1 left wheel, N, positive = forward (traction)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_x1R" valueReference="140" description="Longitudinal creep force on wheelset 1 right wheel, N, positive = forward (traction)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_x2L" valueReference="141" description="Longitudinal creep force on wheelset 2 left wheel, N, positive = forward (traction)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_x2R" valueReference="142" description="Longitudinal creep force on wheelset 2 right wheel, N, positive = forward (traction)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_x3L" valueReference="143" description="Longitudinal creep force on wheelset 3 left wheel, N, positive = forward (traction)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_x3R" valueReference="144" description="Longitudinal creep force on wheelset 3 right wheel, N, positive = forward (traction)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_x4L" valueReference="145" description="Longitudinal creep force on wheelset 4 left wheel, N, positive = forward (traction)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_x4R" valueReference="146" description="Longitudinal creep force on wheelset 4 right wheel, N, positive = forward (traction)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="mu_x1" valueReference="147" description="Adhesion utilisation of wheelset 1: sum of longitudinal creep forces over sum of normal forces, positive = traction" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="mu_x2" valueReference="148" description="Adhesion utilisation of wheelset 2: sum of longitudinal creep forces over sum of normal forces, positive = traction" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="mu_x3" valueReference="149" description="Adhesion utilisation of wheelset 3: sum of longitudinal creep forces over sum of normal forces, positive = traction" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="mu_x4" valueReference="150" description="Adhesion utilisation of wheelset 4: sum of longitudinal creep forces over sum of normal forces, positive = traction" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_mesh1" valueReference="151" description="Gear mesh force of drive 1 along the line of action, N, positive = drive flank loaded (motoring)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_mesh2" valueReference="152" description="Gear mesh force of drive 2 along the line of action, N, positive = drive flank loaded (motoring)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_mesh3" valueReference="153" description="Gear mesh force of drive 3 along the line of action, N, positive = drive flank loaded (motoring)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_mesh4" valueReference="154" description="Gear mesh force of drive 4 along the line of action, N, positive = drive flank loaded (motoring)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="delta_mesh1" valueReference="155" description="Gear mesh deflection of drive 1 along the line of action, m, positive = drive flank" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="delta_mesh2" valueReference="156" description="Gear mesh deflection of drive 2 along the line of action, m, positive = drive flank" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="delta_mesh3" valueReference="157" description="Gear mesh deflection of drive 3 along the line of action, m, positive = drive flank" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="delta_mesh4" valueReference="158" description="Gear mesh deflection of drive 4 along the line of action, m, positive = drive flank" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="k_mesh1" valueReference="159" description="Instantaneous mesh stiffness of drive 1, N/m" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m" displayUnit="MN/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="k_mesh2" valueReference="160" description="Instantaneous mesh stiffness of drive 2, N/m" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m" displayUnit="MN/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="k_mesh3" valueReference="161" description="Instantaneous mesh stiffness of drive 3, N/m" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m" displayUnit="MN/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="k_mesh4" valueReference="162" description="Instantaneous mesh stiffness of drive 4, N/m" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m" displayUnit="MN/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_axial1" valueReference="163" description="Helical axial mesh force of drive 1 (bearing load F tan beta_b), N" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_axial2" valueReference="164" description="Helical axial mesh force of drive 2 (bearing load F tan beta_b), N" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_axial3" valueReference="165" description="Helical axial mesh force of drive 3 (bearing load F tan beta_b), N" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_axial4" valueReference="166" description="Helical axial mesh force of drive 4 (bearing load F tan beta_b), N" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_coupling1" valueReference="167" description="Torque in the flexible coupling rotor-pinion of drive 1, N.m, positive = motoring" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_coupling2" valueReference="168" description="Torque in the flexible coupling rotor-pinion of drive 2, N.m, positive = motoring" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_coupling3" valueReference="169" description="Torque in the flexible coupling rotor-pinion of drive 3, N.m, positive = motoring" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_coupling4" valueReference="170" description="Torque in the flexible coupling rotor-pinion of drive 4, N.m, positive = motoring" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_gear_axle1" valueReference="171" description="Torque transmitted from gear to axle by the restraint of drive 1, N.m, positive = motoring" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_gear_axle2" valueReference="172" description="Torque transmitted from gear to axle by the restraint of drive 2, N.m, positive = motoring" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_gear_axle3" valueReference="173" description="Torque transmitted from gear to axle by the restraint of drive 3, N.m, positive = motoring" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_gear_axle4" valueReference="174" description="Torque transmitted from gear to axle by the restraint of drive 4, N.m, positive = motoring" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_gb1" valueReference="175" description="Gearbox housing 1 pitch about the axle, rad (positive about +y, nose down)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_gb2" valueReference="176" description="Gearbox housing 2 pitch about the axle, rad (positive about +y, nose down)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_gb3" valueReference="177" description="Gearbox housing 3 pitch about the axle, rad (positive about +y, nose down)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_gb4" valueReference="178" description="Gearbox housing 4 pitch about the axle, rad (positive about +y, nose down)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_ab1L" valueReference="179" description="Axle box pitch, wheelset 1 left, rad" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_ab1R" valueReference="180" description="Axle box pitch, wheelset 1 right, rad" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_ab2L" valueReference="181" description="Axle box pitch, wheelset 2 left, rad" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_ab2R" valueReference="182" description="Axle box pitch, wheelset 2 right, rad" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_ab3L" valueReference="183" description="Axle box pitch, wheelset 3 left, rad" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_ab3R" valueReference="184" description="Axle box pitch, wheelset 3 right, rad" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_ab4L" valueReference="185" description="Axle box pitch, wheelset 4 left, rad" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_ab4R" valueReference="186" description="Axle box pitch, wheelset 4 right, rad" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_as1L" valueReference="187" description="Air spring vertical force, bogie 1 left, N, positive = compression (carrying)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_as1R" valueReference="188" description="Air spring vertical force, bogie 1 right, N, positive = compression (carrying)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_as2L" valueReference="189" description="Air spring vertical force, bogie 2 left, N, positive = compression (carrying)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_as2R" valueReference="190" description="Air spring vertical force, bogie 2 right, N, positive = compression (carrying)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_pz1L" valueReference="191" description="Primary vertical spring and damper force, wheelset 1 left, N, positive = compression" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_pz1R" valueReference="192" description="Primary vertical spring and damper force, wheelset 1 right, N, positive = compression" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_pz2L" valueReference="193" description="Primary vertical spring and damper force, wheelset 2 left, N, positive = compression" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_pz2R" valueReference="194" description="Primary vertical spring and damper force, wheelset 2 right, N, positive = compression" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_pz3L" valueReference="195" description="Primary vertical spring and damper force, wheelset 3 left, N, positive = compression" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_pz3R" valueReference="196" description="Primary vertical spring and damper force, wheelset 3 right, N, positive = compression" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_pz4L" valueReference="197" description="Primary vertical spring and damper force, wheelset 4 left, N, positive = compression" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_pz4R" valueReference="198" description="Primary vertical spring and damper force, wheelset 4 right, N, positive = compression" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_tr1" valueReference="199" description="Traction rod force of bogie 1, N, positive = bogie pushes the body forward" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_tr2" valueReference="200" description="Traction rod force of bogie 2, N, positive = bogie pushes the body forward" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_yd1L" valueReference="201" description="Anti-yaw damper force of bogie 1 left, N, positive = tension" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_yd1R" valueReference="202" description="Anti-yaw damper force of bogie 1 right, N, positive = tension" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_yd2L" valueReference="203" description="Anti-yaw damper force of bogie 2 left, N, positive = tension" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_yd2R" valueReference="204" description="Anti-yaw damper force of bogie 2 right, N, positive = tension" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="Y_w1" valueReference="205" description="Lateral displacement of wheelset 1, m, positive = left" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="Psi_w1" valueReference="206" description="Yaw of wheelset 1, rad, positive = nose left" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_res" valueReference="207" description="Running resistance Eq. (15) on the car, N, positive = opposing forward motion" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="P_motors" valueReference="208" description="Power of the four motor torques T_m*omega_m, W, positive = motoring" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <ScalarVariable name="E_mech" valueReference="209" description="Mechanical energy of the car: kinetic + gravity + elastic, J, relative to static equilibrium at rest" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J" displayUnit="kJ"/>
+    </ScalarVariable>
+    <ScalarVariable name="W_net" valueReference="210" description="Integral of motor and resistance power minus all dissipation since initialisation, J (E_mech - E_mech(0) - W_net is the energy residual)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J" displayUnit="kJ"/>
+    </ScalarVariable>
+    <ScalarVariable name="adhesion" valueReference="0" description="Rail condition of the Polach creep law: 0 = dry, 1 = wet. [M] Polach 2005 parameter sets" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="189"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
+      <Unknown index="197"/>
+      <Unknown index="198"/>
+      <Unknown index="199"/>
+      <Unknown index="200"/>
+      <Unknown index="201"/>
+      <Unknown index="202"/>
+      <Unknown index="203"/>
+      <Unknown index="204"/>
+      <Unknown index="205"/>
+      <Unknown index="206"/>
+      <Unknown index="207"/>
+      <Unknown index="208"/>
+      <Unknown index="209"/>
+      <Unknown index="210"/>
+      <Unknown index="211"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="189"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
+      <Unknown index="197"/>
+      <Unknown index="198"/>
+      <Unknown index="199"/>
+      <Unknown index="200"/>
+      <Unknown index="201"/>
+      <Unknown index="202"/>
+      <Unknown index="203"/>
+      <Unknown index="204"/>
+      <Unknown index="205"/>
+      <Unknown index="206"/>
+      <Unknown index="207"/>
+      <Unknown index="208"/>
+      <Unknown index="209"/>
+      <Unknown index="210"/>
+      <Unknown index="211"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
