@@ -16,3 +16,8 @@ def fmu_path(name):
 @pytest.fixture(scope="session")
 def motor_fmu():
     return fmu_path("TractionMotor")
+
+
+@pytest.fixture(scope="session")
+def car_fmu():
+    return fmu_path("MotorCar")
