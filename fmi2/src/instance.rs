@@ -174,6 +174,7 @@ impl<M: Model> Instance<M> {
                  (modelDescription.xml and binary from different builds?)"
             ));
         }
+        let values = Self::start_values(resources.as_deref())?;
         Ok(Instance {
             magic: INSTANCE_MAGIC,
             logger,
@@ -181,7 +182,7 @@ impl<M: Model> Instance<M> {
             time: 0.0,
             start_time: 0.0,
             stop_time: None,
-            values: Values::from_start(M::reals(), M::integers(), M::booleans()),
+            values,
             model: M::new(),
             resources,
             real_inputs: indices::<M>(crate::Causality::Input),
@@ -191,6 +192,18 @@ impl<M: Model> Instance<M> {
 
     pub fn is_valid(&self) -> bool {
         self.magic == INSTANCE_MAGIC
+    }
+
+    /// The declared start values, replaced by `resources/parameters.toml` where present.
+    fn start_values(resources: Option<&std::path::Path>) -> Result<Values, String> {
+        let mut values = Values::from_start(M::reals(), M::integers(), M::booleans());
+        crate::params_file::apply_from_resources(
+            resources,
+            [M::reals(), M::integers(), M::booleans()],
+            &mut values,
+        )
+        .map_err(|e| format!("fmi2Instantiate: {e}"))?;
+        Ok(values)
     }
 
     pub fn values(&self) -> &Values {
@@ -284,11 +297,17 @@ impl<M: Model> Instance<M> {
 
     pub fn reset(&mut self) -> Result<(), CallError> {
         self.enter("fmi2Reset")?;
+        let values = Self::start_values(self.resources.as_deref()).map_err(|message| {
+            CallError::Invalid {
+                function: "fmi2Reset",
+                message,
+            }
+        })?;
         self.state = State::Instantiated;
         self.time = 0.0;
         self.start_time = 0.0;
         self.stop_time = None;
-        self.values = Values::from_start(M::reals(), M::integers(), M::booleans());
+        self.values = values;
         self.model = M::new();
         Ok(())
     }

@@ -22,6 +22,7 @@ pub mod guid;
 pub mod instance;
 pub mod logger;
 pub mod model;
+pub mod params_file;
 pub mod serial;
 pub mod types;
 pub mod units;

@@ -200,3 +200,92 @@ fn state_serialization_continues_bit_identically() {
         fmi2FreeFMUstate(other.c, &mut s2);
     }
 }
+
+fn instantiate_with(
+    resources: &std::path::Path,
+) -> (fmi2Component, Box<Log>, Box<fmi2CallbackFunctions>) {
+    let log = Box::new(Mutex::new(Vec::new()));
+    let cb: LoggerFn = logger;
+    let cb = Box::new(fmi2CallbackFunctions {
+        // SAFETY: as in `Car::new`.
+        logger: Some(unsafe { std::mem::transmute::<LoggerFn, fmi2CallbackLogger>(cb) }),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: &*log as *const Log as *mut c_void,
+    });
+    let guid = CString::new(fmi2::guid::guid::<fmu_vehicle::MotorCar>()).unwrap();
+    let uri = CString::new(format!("file://{}", resources.display())).unwrap();
+    let c = unsafe {
+        fmi2Instantiate(
+            c"car".as_ptr(),
+            fmi2CoSimulation,
+            guid.as_ptr(),
+            uri.as_ptr(),
+            &*cb,
+            0,
+            0,
+        )
+    };
+    (c, log, cb)
+}
+
+#[test]
+fn parameter_file_in_resources_sets_defaults_and_fmi_setters_win() {
+    let dir = std::env::temp_dir().join(format!("motorcar-params-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("parameters.toml");
+    std::fs::write(
+        &file,
+        "# lighter body, wet rail\nm_c = 35_100.0\nadhesion = 1\nlambda = 0.1 # conicity\n",
+    )
+    .unwrap();
+    let (c, _log, _cb) = instantiate_with(&dir);
+    assert!(!c.is_null());
+    let read = |r: R| {
+        let mut x = 0.0;
+        assert_eq!(unsafe { fmi2GetReal(c, &r.vr(), 1, &mut x) }, fmi2OK);
+        x
+    };
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
+    }
+    assert_eq!(read(R::m_c), 35_100.0);
+    assert_eq!(read(R::lambda), 0.1);
+    let mut wet = 0;
+    assert_eq!(
+        unsafe { fmi2GetInteger(c, &fmu_vehicle::variables::I::adhesion.vr(), 1, &mut wet) },
+        fmi2OK
+    );
+    assert_eq!(wet, 1);
+    assert_eq!(unsafe { fmi2SetReal(c, &R::lambda.vr(), 1, &0.05) }, fmi2OK);
+    assert_eq!(
+        read(R::lambda),
+        0.05,
+        "a value set through FMI wins over the file"
+    );
+    unsafe { fmi2FreeInstance(c) };
+    for (text, needle) in [
+        (
+            "m_c = heavy\n",
+            "parameters.toml:1: 'm_c' needs a number, found 'heavy'",
+        ),
+        (
+            "\nnot_a_parameter = 1\n",
+            "parameters.toml:2: 'not_a_parameter' is not a variable",
+        ),
+        ("v = 3\n", "'v' has causality output"),
+        ("[car]\n", "tables are not supported"),
+    ] {
+        std::fs::write(&file, text).unwrap();
+        let (c, log, _cb) = instantiate_with(&dir);
+        assert!(c.is_null(), "{text} accepted");
+        let msgs = log.lock().unwrap();
+        assert!(
+            msgs.iter().any(|m| m.contains(needle)),
+            "{msgs:?} lacks {needle}"
+        );
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -1,0 +1,96 @@
+//! Parameter sets from `resources/parameters.toml`: a flat TOML table of `name = value`
+//! lines (numbers, integers, `true`/`false`, `#` comments). At instantiation (and reset) the
+//! file's values replace the modelDescription start values; values set afterwards through
+//! `fmi2SetReal`/`Integer`/`Boolean` win over the file.
+
+use crate::variables::{Causality, Kind, Values, Variable};
+use std::path::Path;
+
+/// The file name looked for in the FMU's resources folder.
+pub const FILE_NAME: &str = "parameters.toml";
+
+fn parse_number(s: &str) -> Option<f64> {
+    let t = s.replace('_', "");
+    match t.as_str() {
+        "inf" | "+inf" => Some(f64::INFINITY),
+        "-inf" => Some(f64::NEG_INFINITY),
+        "nan" | "+nan" | "-nan" => Some(f64::NAN),
+        _ => t.parse().ok(),
+    }
+}
+
+/// Applies the `name = value` lines of `text` to `values`. Errors name the line.
+pub fn apply(
+    text: &str,
+    source: &str,
+    tables: [&[Variable]; 3],
+    values: &mut Values,
+) -> Result<usize, String> {
+    let mut count = 0;
+    for (n, raw) in text.lines().enumerate() {
+        let line = raw.split('#').next().unwrap_or("").trim();
+        if line.is_empty() {
+            continue;
+        }
+        let at = || format!("{source}:{}", n + 1);
+        if line.starts_with('[') {
+            return Err(format!(
+                "{}: tables are not supported, the file is one flat table of parameters",
+                at()
+            ));
+        }
+        let Some((key, value)) = line.split_once('=') else {
+            return Err(format!("{}: expected 'name = value', found '{line}'", at()));
+        };
+        let key = key.trim().trim_matches('"');
+        let value = value.trim();
+        let found = tables
+            .iter()
+            .zip([Kind::Real, Kind::Integer, Kind::Boolean])
+            .find_map(|(t, k)| t.iter().position(|v| v.name == key).map(|i| (k, i, &t[i])));
+        let Some((kind, i, var)) = found else {
+            return Err(format!("{}: '{key}' is not a variable of this model", at()));
+        };
+        if var.causality != Causality::Parameter {
+            return Err(format!(
+                "{}: '{key}' has causality {}; only parameters can be set here",
+                at(),
+                var.causality.as_str()
+            ));
+        }
+        let bad = |what: &str| format!("{}: '{key}' needs {what}, found '{value}'", at());
+        match kind {
+            Kind::Real => values.reals[i] = parse_number(value).ok_or_else(|| bad("a number"))?,
+            Kind::Integer => {
+                values.integers[i] = value
+                    .replace('_', "")
+                    .parse()
+                    .map_err(|_| bad("an integer"))?
+            }
+            Kind::Boolean => {
+                values.booleans[i] = match value {
+                    "true" => true,
+                    "false" => false,
+                    _ => return Err(bad("true or false")),
+                }
+            }
+        }
+        count += 1;
+    }
+    Ok(count)
+}
+
+/// Applies `resources/parameters.toml` if the folder has one.
+pub fn apply_from_resources(
+    resources: Option<&Path>,
+    tables: [&[Variable]; 3],
+    values: &mut Values,
+) -> Result<usize, String> {
+    let Some(dir) = resources else { return Ok(0) };
+    let path = dir.join(FILE_NAME);
+    match std::fs::read_to_string(&path) {
+        Ok(text) => apply(&text, &path.display().to_string(), tables, values),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(0),
+        Err(e) => Err(format!("cannot read {}: {e}", path.display())),
+    }
+}
