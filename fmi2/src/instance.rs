@@ -332,7 +332,7 @@ impl<M: Model> Instance<M> {
 
     /// Reads values of one type; all references are checked before anything is written.
     pub fn get<T: Copy>(
-        &self,
+        &mut self,
         function: &'static str,
         kind: Kind,
         vrs: &[u32],
@@ -342,6 +342,9 @@ impl<M: Model> Instance<M> {
         self.enter(function)?;
         for &vr in vrs {
             Self::lookup(function, kind, vr)?;
+        }
+        if self.state != State::Instantiated && self.state != State::InitializationMode {
+            self.model.refresh(&mut self.values, kind, vrs);
         }
         let src = column(&self.values);
         for (o, &vr) in out.iter_mut().zip(vrs) {

@@ -63,6 +63,11 @@ pub trait Model: Clone + Send + 'static {
         ctx: &Context,
     ) -> Result<(), ModelError>;
 
+    /// Called before a getter reads `vrs` of `kind`: a model whose outputs are expensive may
+    /// leave some out of date after a step and compute them here, once ("setters mark dirty,
+    /// the next getter recomputes"). The default keeps every output current after each step.
+    fn refresh(&mut self, _values: &mut Values, _kind: crate::Kind, _vrs: &[u32]) {}
+
     /// Writes the internal state (not the variable values, which the layer writes).
     fn save(&self, w: &mut StateWriter);
 

@@ -13,9 +13,52 @@ pub struct MotorCar {
     vehicle: Option<Box<Vehicle>>,
     y: Vec<f64>,
     energy0: f64,
+    /// The force-derived outputs (loads, creep, mesh, suspension forces, accelerations,
+    /// energy) lag the state until a getter asks for one of them.
+    diagnostics_stale: bool,
     h: f64,
     /// RK4 scratch (not part of the state).
     scratch: Box<[[f64; NY]; 5]>,
+}
+
+/// Outputs read straight from the state, kept current after every step; the others are
+/// derived from forces and computed when a getter asks (see `diagnostics_stale`).
+const KINEMATIC: [R; 27] = [
+    R::v,
+    R::x,
+    R::z_c,
+    R::pitch_c,
+    R::omega_m1,
+    R::omega_m2,
+    R::omega_m3,
+    R::omega_m4,
+    R::omega_w1,
+    R::omega_w2,
+    R::omega_w3,
+    R::omega_w4,
+    R::theta_gb1,
+    R::theta_gb2,
+    R::theta_gb3,
+    R::theta_gb4,
+    R::theta_ab1L,
+    R::theta_ab1R,
+    R::theta_ab2L,
+    R::theta_ab2R,
+    R::theta_ab3L,
+    R::theta_ab3R,
+    R::theta_ab4L,
+    R::theta_ab4R,
+    R::Y_w1,
+    R::Psi_w1,
+    R::W_net,
+];
+
+/// Writes a run of consecutive outputs (per wheelset, wheel or bogie), starting at `first`;
+/// the variable table declares each run in this order (checked by a test).
+pub fn set_run(v: &mut Values, first: R, xs: impl IntoIterator<Item = f64>) {
+    for (k, x) in xs.into_iter().enumerate() {
+        v.reals[first as usize + k] = x;
+    }
 }
 
 impl MotorCar {
@@ -31,131 +74,76 @@ impl MotorCar {
         [v[R::T_m1], v[R::T_m2], v[R::T_m3], v[R::T_m4]]
     }
 
-    fn write_outputs(&self, v: &mut Values) {
+    fn write_kinematic_outputs(&self, v: &mut Values) {
+        let (q, qd) = (&self.y[..NQ], &self.y[NQ..2 * NQ]);
+        v[R::v] = qd[dof::BODY];
+        v[R::x] = q[dof::BODY];
+        v[R::z_c] = q[dof::BODY + 2];
+        v[R::pitch_c] = q[dof::BODY + 4];
+        set_run(
+            v,
+            R::omega_m1,
+            (0..4).map(|j| qd[dof::frame(j / 2) + 4] - qd[dof::rotor(j)]),
+        );
+        set_run(v, R::omega_w1, (0..4).map(|j| qd[dof::wheelset(j) + 4]));
+        set_run(v, R::theta_gb1, (0..4).map(|j| q[dof::gearbox(j)]));
+        set_run(
+            v,
+            R::theta_ab1L,
+            (0..8).map(|i| q[dof::axle_box(i / 2, i % 2)]),
+        );
+        v[R::Y_w1] = q[dof::wheelset(0) + 1];
+        v[R::Psi_w1] = q[dof::wheelset(0) + 5];
+        v[R::W_net] = self.y[I_WORK];
+    }
+
+    fn is_diagnostic(vr: u32) -> bool {
+        REALS[vr as usize].causality == fmi2::Causality::Output
+            && !KINEMATIC.iter().any(|r| r.vr() == vr)
+    }
+
+    /// Outputs derived from the forces: one extra evaluation of the equations of motion.
+    fn write_diagnostics(&self, v: &mut Values) {
         let veh = self.vehicle.as_deref().expect("initialised");
         let mut d = Diag::default();
         let mut dy = [0.0; NY];
         veh.rhs(&self.y, &Self::inputs(v), &mut dy, Some(&mut d));
-        let (q, qd) = (&self.y[..NQ], &self.y[NQ..2 * NQ]);
-        v[R::v] = qd[dof::BODY];
-        v[R::x] = q[dof::BODY];
         (v[R::a_x], v[R::a_y], v[R::a_z]) = (d.accel[0], d.accel[1], d.accel[2]);
-        v[R::z_c] = q[dof::BODY + 2];
-        v[R::pitch_c] = q[dof::BODY + 4];
-        let om = [R::omega_m1, R::omega_m2, R::omega_m3, R::omega_m4];
-        let ow = [R::omega_w1, R::omega_w2, R::omega_w3, R::omega_w4];
-        let fm = [R::F_mesh1, R::F_mesh2, R::F_mesh3, R::F_mesh4];
-        let dm = [
-            R::delta_mesh1,
-            R::delta_mesh2,
-            R::delta_mesh3,
-            R::delta_mesh4,
-        ];
-        let km = [R::k_mesh1, R::k_mesh2, R::k_mesh3, R::k_mesh4];
-        let fa = [R::F_axial1, R::F_axial2, R::F_axial3, R::F_axial4];
-        let tc = [
-            R::T_coupling1,
-            R::T_coupling2,
-            R::T_coupling3,
-            R::T_coupling4,
-        ];
-        let tg = [
-            R::T_gear_axle1,
-            R::T_gear_axle2,
-            R::T_gear_axle3,
-            R::T_gear_axle4,
-        ];
-        let gb = [R::theta_gb1, R::theta_gb2, R::theta_gb3, R::theta_gb4];
-        let mu = [R::mu_x1, R::mu_x2, R::mu_x3, R::mu_x4];
         let tan_bb = veh.drive.gear.beta_b.tan();
-        for j in 0..4 {
-            v[om[j]] = qd[dof::frame(j / 2) + 4] - qd[dof::rotor(j)];
-            v[ow[j]] = qd[dof::wheelset(j) + 4];
-            v[fm[j]] = d.mesh_force[j];
-            v[dm[j]] = d.mesh_deflection[j];
-            v[km[j]] = d.mesh_stiffness[j];
-            v[fa[j]] = d.mesh_force[j] * tan_bb;
-            v[tc[j]] = d.coupling[j];
-            v[tg[j]] = d.gear_axle[j];
-            v[gb[j]] = q[dof::gearbox(j)];
-            let n = d.normal[2 * j] + d.normal[2 * j + 1];
-            v[mu[j]] = if n > 0.0 {
-                (d.force_x[2 * j] + d.force_x[2 * j + 1]) / n
-            } else {
-                0.0
-            };
-        }
-        let wheel = [
-            R::N1L,
-            R::N1R,
-            R::N2L,
-            R::N2R,
-            R::N3L,
-            R::N3R,
-            R::N4L,
-            R::N4R,
-        ];
-        let nu = [
-            R::nu_x1L,
-            R::nu_x1R,
-            R::nu_x2L,
-            R::nu_x2R,
-            R::nu_x3L,
-            R::nu_x3R,
-            R::nu_x4L,
-            R::nu_x4R,
-        ];
-        let fx = [
-            R::F_x1L,
-            R::F_x1R,
-            R::F_x2L,
-            R::F_x2R,
-            R::F_x3L,
-            R::F_x3R,
-            R::F_x4L,
-            R::F_x4R,
-        ];
-        let ab = [
-            R::theta_ab1L,
-            R::theta_ab1R,
-            R::theta_ab2L,
-            R::theta_ab2R,
-            R::theta_ab3L,
-            R::theta_ab3R,
-            R::theta_ab4L,
-            R::theta_ab4R,
-        ];
-        let pz = [
-            R::F_pz1L,
-            R::F_pz1R,
-            R::F_pz2L,
-            R::F_pz2R,
-            R::F_pz3L,
-            R::F_pz3R,
-            R::F_pz4L,
-            R::F_pz4R,
-        ];
-        for i in 0..8 {
-            v[wheel[i]] = d.normal[i];
-            v[nu[i]] = d.creepage_x[i];
-            v[fx[i]] = d.force_x[i];
-            v[ab[i]] = q[dof::axle_box(i / 2, i % 2)];
-            v[pz[i]] = d.primary[i];
-        }
-        let asr = [R::F_as1L, R::F_as1R, R::F_as2L, R::F_as2R];
-        let yd = [R::F_yd1L, R::F_yd1R, R::F_yd2L, R::F_yd2R];
-        for i in 0..4 {
-            v[asr[i]] = d.air_spring[i];
-            v[yd[i]] = d.yaw_damper[i];
-        }
-        v[R::F_tr1] = d.traction_rod[0];
-        v[R::F_tr2] = d.traction_rod[1];
-        v[R::Y_w1] = q[dof::wheelset(0) + 1];
-        v[R::Psi_w1] = q[dof::wheelset(0) + 5];
+        set_run(v, R::N1L, d.normal);
+        set_run(v, R::nu_x1L, d.creepage_x);
+        set_run(v, R::F_x1L, d.force_x);
+        set_run(
+            v,
+            R::mu_x1,
+            (0..4).map(|j| {
+                let n = d.normal[2 * j] + d.normal[2 * j + 1];
+                if n > 0.0 {
+                    (d.force_x[2 * j] + d.force_x[2 * j + 1]) / n
+                } else {
+                    0.0
+                }
+            }),
+        );
+        set_run(v, R::F_mesh1, d.mesh_force);
+        set_run(v, R::delta_mesh1, d.mesh_deflection);
+        set_run(v, R::k_mesh1, d.mesh_stiffness);
+        set_run(v, R::F_axial1, d.mesh_force.map(|f| f * tan_bb));
+        set_run(v, R::T_coupling1, d.coupling);
+        set_run(v, R::T_gear_axle1, d.gear_axle);
+        set_run(v, R::F_as1L, d.air_spring);
+        set_run(v, R::F_pz1L, d.primary);
+        set_run(v, R::F_tr1, d.traction_rod);
+        set_run(v, R::F_yd1L, d.yaw_damper);
         v[R::F_res] = d.resistance;
         v[R::P_motors] = d.motor_power;
         v[R::E_mech] = veh.energy(&self.y) - self.energy0;
-        v[R::W_net] = self.y[I_WORK];
+    }
+
+    fn write_outputs(&mut self, v: &mut Values) {
+        self.write_kinematic_outputs(v);
+        self.write_diagnostics(v);
+        self.diagnostics_stale = false;
     }
 }
 
@@ -209,6 +197,7 @@ impl fmi2::Model for MotorCar {
             vehicle: None,
             y: vec![0.0; NY],
             energy0: 0.0,
+            diagnostics_stale: false,
             h: 2e-5,
             scratch: Box::new([[0.0; NY]; 5]),
         }
@@ -268,18 +257,31 @@ impl fmi2::Model for MotorCar {
             };
             return Err(ModelError::Diverged { time: t + h, what });
         }
-        self.write_outputs(v);
+        self.write_kinematic_outputs(v);
+        self.diagnostics_stale = true;
         Ok(())
+    }
+
+    fn refresh(&mut self, values: &mut Values, kind: fmi2::Kind, vrs: &[u32]) {
+        if self.diagnostics_stale
+            && kind == fmi2::Kind::Real
+            && vrs.iter().any(|&vr| Self::is_diagnostic(vr))
+        {
+            self.write_diagnostics(values);
+            self.diagnostics_stale = false;
+        }
     }
 
     fn save(&self, w: &mut StateWriter) {
         w.bool(self.vehicle.is_some());
+        w.bool(self.diagnostics_stale);
         w.f64(self.energy0);
         w.f64s(&self.y);
     }
 
     fn load(&mut self, r: &mut StateReader, v: &Values) -> Result<(), StateError> {
         let initialised = r.bool()?;
+        self.diagnostics_stale = r.bool()?;
         self.energy0 = r.f64()?;
         r.f64s_into(&mut self.y)?;
         self.h = v[R::h_int];

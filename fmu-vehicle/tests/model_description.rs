@@ -52,3 +52,36 @@ fn every_parameter_names_its_source() {
         }
     }
 }
+
+#[test]
+fn per_wheel_outputs_are_declared_in_runs() {
+    use fmu_vehicle::variables::{R, REALS};
+    let wheels: Vec<String> = (1..=4).flat_map(|j| ["L", "R"].map(|s| format!("{j}{s}"))).collect();
+    let drives: Vec<String> = (1..=4).map(|j| j.to_string()).collect();
+    let bogies: Vec<String> = (1..=2).flat_map(|k| ["L", "R"].map(|s| format!("{k}{s}"))).collect();
+    let runs: [(R, &str, &[String]); 18] = [
+        (R::omega_m1, "omega_m", &drives),
+        (R::omega_w1, "omega_w", &drives),
+        (R::theta_gb1, "theta_gb", &drives),
+        (R::theta_ab1L, "theta_ab", &wheels),
+        (R::N1L, "N", &wheels),
+        (R::nu_x1L, "nu_x", &wheels),
+        (R::F_x1L, "F_x", &wheels),
+        (R::mu_x1, "mu_x", &drives),
+        (R::F_mesh1, "F_mesh", &drives),
+        (R::delta_mesh1, "delta_mesh", &drives),
+        (R::k_mesh1, "k_mesh", &drives),
+        (R::F_axial1, "F_axial", &drives),
+        (R::T_coupling1, "T_coupling", &drives),
+        (R::T_gear_axle1, "T_gear_axle", &drives),
+        (R::F_as1L, "F_as", &bogies),
+        (R::F_pz1L, "F_pz", &wheels),
+        (R::F_tr1, "F_tr", &drives[..2].to_vec()),
+        (R::F_yd1L, "F_yd", &bogies),
+    ];
+    for (first, stem, suffixes) in runs {
+        for (k, suffix) in suffixes.iter().enumerate() {
+            assert_eq!(REALS[first as usize + k].name, format!("{stem}{suffix}"));
+        }
+    }
+}
