@@ -265,6 +265,32 @@ fn apply(a: &Attach, f: [f64; 3], rho_p: [f64; 3], sign: f64, out: &mut [f64; NQ
     }
 }
 
+/// Along one axis `a` (with `b`, `c` the next two cyclically): the displacement and velocity
+/// components of an attachment point and the two arm components that carry moments.
+#[inline(always)]
+fn axis_kinematics(at: &Attach, a: usize, q: &[f64], qd: &[f64]) -> (f64, f64, f64, f64) {
+    let (b, c) = ((a + 1) % 3, (a + 2) % 3);
+    let th = [q[at.r[0]], q[at.r[1]], q[at.r[2]]];
+    let w = [qd[at.r[0]], qd[at.r[1]], qd[at.r[2]]];
+    let rho = at.rho;
+    let u = q[at.t + a] + th[b] * rho[c] - th[c] * rho[b];
+    let v = qd[at.t + a] + w[b] * rho[c] - w[c] * rho[b];
+    // ρ′ = ρ + θ×ρ, components b and c.
+    let rb = rho[b] + th[c] * rho[a] - th[a] * rho[c];
+    let rc = rho[c] + th[a] * rho[b] - th[b] * rho[a];
+    (u, v, rb, rc)
+}
+
+/// A force `f` along axis `a` at an attachment with arm components `rb`, `rc` of ρ′.
+#[inline(always)]
+fn apply_axis(at: &Attach, a: usize, f: f64, rb: f64, rc: f64, out: &mut [f64; NQ]) {
+    let (b, c) = ((a + 1) % 3, (a + 2) % 3);
+    out[at.t + a] += f;
+    // M = ρ′ × (f e_a): M_b = ρ′_c f, M_c = −ρ′_b f.
+    out[at.r[b]] += rc * f;
+    out[at.r[c]] -= rb * f;
+}
+
 /// Second-order displacement of an attachment point: d + θ×ρ + ½ θ×(θ×ρ).
 fn displacement2(a: &Attach, q: &[f64]) -> [f64; 3] {
     let th = [q[a.r[0]], q[a.r[1]], q[a.r[2]]];
@@ -305,58 +331,57 @@ impl Vehicle {
                 apply(&e.j, fc, rhoj, 1.0, &mut f);
                 continue;
             }
-            let (pi, vi, rhoi) = kinematics(&e.i, q, qd);
-            let (pj, vj, rhoj) = kinematics(&e.j, q, qd);
-            let u = [pj[0] - pi[0], pj[1] - pi[1], pj[2] - pi[2]];
-            let ud = [vj[0] - vi[0], vj[1] - vi[1], vj[2] - vi[2]];
-            let mut force = [0.0; 3];
-            match e.law {
-                Law::Spring { k, f0, c } => {
-                    for a in 0..3 {
-                        let fd = c[a] * ud[a];
-                        force[a] = f0[a] - k[a] * u[a] - fd;
-                        dissipated += fd * ud[a];
-                    }
+            if let Law::Spring { k, f0, c } = e.law {
+                let (pi, vi, rhoi) = kinematics(&e.i, q, qd);
+                let (pj, vj, rhoj) = kinematics(&e.j, q, qd);
+                let mut force = [0.0; 3];
+                for a in 0..3 {
+                    let (u, ud) = (pj[a] - pi[a], vj[a] - vi[a]);
+                    let fd = c[a] * ud;
+                    force[a] = f0[a] - k[a] * u - fd;
+                    dissipated += fd * ud;
                 }
-                Law::Axis {
-                    axis,
-                    k,
-                    f0,
-                    damper,
-                } => {
-                    let fd = damper.force(ud[axis]);
-                    force[axis] = f0 - k * u[axis] - fd;
-                    dissipated += fd * ud[axis];
+                apply(&e.j, force, rhoj, 1.0, &mut f);
+                apply(&e.i, force, rhoi, -1.0, &mut f);
+                if let (Some(d), Slot::AirSpring(n)) = (diag.as_deref_mut(), e.slot) {
+                    d.air_spring[n] = force[2];
                 }
-                Law::Stop { axis, gap, k1, k3 } => {
-                    let ex = u[axis].abs() - gap;
-                    if ex > 0.0 {
-                        force[axis] = -u[axis].signum() * (k1 * ex + k3 * ex * ex * ex);
-                    }
+                continue;
+            }
+            let axis = match e.law {
+                Law::Axis { axis, .. } | Law::Stop { axis, .. } | Law::Maxwell { axis, .. } => axis,
+                Law::Spring { .. } | Law::Constant { .. } => unreachable!("handled above"),
+            };
+            let (ui, vi, rbi, rci) = axis_kinematics(&e.i, axis, q, qd);
+            let (uj, vj, rbj, rcj) = axis_kinematics(&e.j, axis, q, qd);
+            let (u, ud) = (uj - ui, vj - vi);
+            let force = match e.law {
+                Law::Axis { k, f0, damper, .. } => {
+                    let fd = damper.force(ud);
+                    dissipated += fd * ud;
+                    f0 - k * u - fd
                 }
-                Law::Maxwell {
-                    axis,
-                    slot,
-                    ks,
-                    damper,
-                } => {
+                Law::Stop { gap, k1, k3, .. } => {
+                    let ex = u.abs() - gap;
+                    if ex > 0.0 { -u.signum() * (k1 * ex + k3 * ex * ex * ex) } else { 0.0 }
+                }
+                Law::Maxwell { slot, ks, damper, .. } => {
                     let tension = y[I_MAXWELL + slot];
                     let vd = damper.velocity(tension);
-                    force[axis] = -tension;
-                    dy[I_MAXWELL + slot] = ks * (ud[axis] - vd);
+                    dy[I_MAXWELL + slot] = ks * (ud - vd);
                     dissipated += tension * vd;
+                    -tension
                 }
-                Law::Constant { .. } => unreachable!("handled above"),
-            }
-            apply(&e.j, force, rhoj, 1.0, &mut f);
-            apply(&e.i, force, rhoi, -1.0, &mut f);
+                Law::Spring { .. } | Law::Constant { .. } => unreachable!("handled above"),
+            };
+            apply_axis(&e.j, axis, force, rbj, rcj, &mut f);
+            apply_axis(&e.i, axis, -force, rbi, rci, &mut f);
             if let Some(d) = diag.as_deref_mut() {
                 match e.slot {
-                    Slot::None => {}
-                    Slot::AirSpring(n) => d.air_spring[n] = force[2],
-                    Slot::Primary(n) => d.primary[n] = force[2],
-                    Slot::TractionRod(n) => d.traction_rod[n] = force[0],
-                    Slot::YawDamper(n) => d.yaw_damper[n] = -force[0],
+                    Slot::None | Slot::AirSpring(_) => {}
+                    Slot::Primary(n) => d.primary[n] = force,
+                    Slot::TractionRod(n) => d.traction_rod[n] = force,
+                    Slot::YawDamper(n) => d.yaw_damper[n] = -force,
                 }
             }
         }
