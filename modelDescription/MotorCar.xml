@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MotorCar" guid="{082eb641-a1bd-dd54-2818-1630f2d03403}" description="High-speed train motor car, 66 DOF (Table 2): car body, 2 bogie frames, 4 wheelsets, 8 axle boxes, 4 gearboxes, gears, pinions and motor rotors; nonlinear suspension, time-varying helical gear mesh (ISO 6336), Hertz + Polach wheel-rail contact, running resistance Eq. (15)" author="traction-drive-fmu contributors" version="0.1.0" copyright="traction-drive-fmu contributors" license="MIT OR Apache-2.0" generationTool="fmi2 export layer (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="MotorCar" guid="{f286a834-d63e-0dfe-df38-2ecf968a0ecf}" description="High-speed train motor car, 66 DOF (Table 2): car body, 2 bogie frames, 4 wheelsets, 8 axle boxes, 4 gearboxes, gears, pinions and motor rotors; nonlinear suspension, time-varying helical gear mesh (ISO 6336), Hertz + Polach wheel-rail contact, running resistance Eq. (15)" author="traction-drive-fmu contributors" version="0.1.0" copyright="traction-drive-fmu contributors" license="MIT OR Apache-2.0" generationTool="fmi2 export layer (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="MotorCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -722,13 +722,16 @@
     <ScalarVariable name="P_motors" valueReference="208" description="Power of the four motor torques T_m*omega_m, W, positive = motoring" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
-    <ScalarVariable name="E_mech" valueReference="209" description="Mechanical energy of the car: kinetic + gravity + elastic, J, relative to static equilibrium at rest" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="E_mech" valueReference="209" description="Mechanical energy of the car: kinetic + gravity + elastic, J, relative to the initial state" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="W_net" valueReference="210" description="Integral of motor and resistance power minus all dissipation since initialisation, J (E_mech - E_mech(0) - W_net is the energy residual)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="adhesion" valueReference="0" description="Rail condition of the Polach creep law: 0 = dry, 1 = wet. [M] Polach 2005 parameter sets" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="multirate" valueReference="0" description="Integrator: 1 = multirate RK4 (drive trains at h_int, everything else at 2 h_int, contact torque on the spins linearised over the slow step), 0 = single-rate RK4 of all 66 DOF at h_int. [E]" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="adhesion" valueReference="1" description="Rail condition of the Polach creep law: 0 = dry, 1 = wet. [M] Polach 2005 parameter sets" causality="parameter" variability="fixed" initial="exact">
       <Integer start="0"/>
     </ScalarVariable>
   </ModelVariables>

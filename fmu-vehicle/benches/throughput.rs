@@ -10,7 +10,7 @@ use fmu_vehicle::variables::R;
 use std::ffi::CString;
 use std::time::Instant;
 
-fn run(seconds: f64) -> (f64, f64) {
+fn run(seconds: f64, multirate: i32) -> (f64, f64) {
     let cb = fmi2CallbackFunctions {
         logger: None,
         allocateMemory: None,
@@ -37,6 +37,10 @@ fn run(seconds: f64) -> (f64, f64) {
         assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
         assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
         assert_eq!(fmi2SetReal(c, &R::v0.vr(), 1, &(100.0 / 3.6)), fmi2OK);
+        assert_eq!(
+            fmi2SetInteger(c, &fmu_vehicle::variables::I::multirate.vr(), 1, &multirate),
+            fmi2OK
+        );
         assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
         let t_hold = [69.0; 4];
         let n = (seconds / h).round() as usize;
@@ -59,17 +63,25 @@ fn main() {
         .collect();
     let seconds: f64 = args.first().and_then(|s| s.parse().ok()).unwrap_or(2.0);
     let reps: usize = args.get(1).and_then(|s| s.parse().ok()).unwrap_or(3);
-    let mut walls = Vec::new();
+    // Interleave the two integrators so that machine noise hits both alike.
+    let (mut multi, mut single) = (Vec::new(), Vec::new());
     let mut v = 0.0;
     for _ in 0..reps {
-        let (w, vv) = run(seconds);
-        walls.push(w);
+        let (w, vv) = run(seconds, 1);
+        multi.push(w);
         v = vv;
+        single.push(run(seconds, 0).0);
     }
-    walls.sort_by(f64::total_cmp);
-    let median = walls[walls.len() / 2];
+    let median = |w: &mut Vec<f64>| {
+        w.sort_by(f64::total_cmp);
+        w[w.len() / 2]
+    };
+    let (m, s1) = (median(&mut multi), median(&mut single));
     println!(
-        "MotorCar C ABI, {seconds} s at 100 km/h, 69 N.m per motor, h = 1e-4 s: median wall {median:.3} s of {reps} -> {:.1} x real time; final v {v:.2} m/s",
-        seconds / median
+        "MotorCar C ABI, {seconds} s at 100 km/h, 69 N.m per motor, h = 1e-4 s, median of {reps}: multirate {m:.3} s -> {:.1} x real time; \
+         single-rate RK4 {s1:.3} s -> {:.1} x real time (ratio {:.2}); final v {v:.2} m/s",
+        seconds / m,
+        seconds / s1,
+        s1 / m
     );
 }

@@ -114,34 +114,24 @@ impl Gear {
     /// Stiffness shape L̂(φ): total contact-line length at mesh phase φ (in base pitches),
     /// over its mean ε_α·ε_β, so that the mean over a mesh period is 1.
     pub fn shape(&self, phase: f64) -> f64 {
-        let (ea, eb) = (self.eps_alpha, self.eps_beta);
-        let phi = phase - phase.floor();
-        let mut total = 0.0;
-        // Each tooth pair n contributes the part of [φ+n−ε_β, φ+n] inside [0, ε_α].
-        let n_max = (ea + eb).ceil() as i32 + 1;
-        for n in -1..=n_max {
-            let hi = (phi + f64::from(n)).min(ea);
-            let lo = (phi + f64::from(n) - eb).max(0.0);
-            if hi > lo {
-                total += hi - lo;
-            }
-        }
-        total / (ea * eb)
+        self.shape_and_slope(phase).0
     }
-}
 
-impl Gear {
-    /// dL̂/dφ, the slope of [`Gear::shape`] (for the parametric power ½ k̇ f²).
-    pub fn shape_slope(&self, phase: f64) -> f64 {
+    /// L̂(φ) and its slope dL̂/dφ (for the parametric power ½ k̇ f²). Tooth pair n
+    /// contributes the part of [φ+n−ε_β, φ+n] inside [0, ε_α]; with φ ∈ [0, 1) only
+    /// n = 0 … ⌊ε_α + ε_β⌋ can.
+    #[inline]
+    pub fn shape_and_slope(&self, phase: f64) -> (f64, f64) {
         let (ea, eb) = (self.eps_alpha, self.eps_beta);
         let phi = phase - phase.floor();
-        let mut slope = 0.0;
-        let n_max = (ea + eb).ceil() as i32 + 1;
-        for n in -1..=n_max {
+        let (mut total, mut slope) = (0.0, 0.0);
+        let n_max = (ea + eb).floor() as i32;
+        for n in 0..=n_max {
             let top = phi + f64::from(n);
             let bottom = top - eb;
             let (hi, lo) = (top.min(ea), bottom.max(0.0));
             if hi > lo {
+                total += hi - lo;
                 if top < ea {
                     slope += 1.0;
                 }
@@ -150,6 +140,14 @@ impl Gear {
                 }
             }
         }
-        slope / (ea * eb)
+        let norm = 1.0 / (ea * eb);
+        (total * norm, slope * norm)
+    }
+}
+
+impl Gear {
+    /// dL̂/dφ, the slope of [`Gear::shape`].
+    pub fn shape_slope(&self, phase: f64) -> f64 {
+        self.shape_and_slope(phase).1
     }
 }

@@ -3,9 +3,9 @@
 //! step covers a communication step that is not a multiple of the internal step), and writes
 //! the outputs.
 
-use crate::dynamics::{Diag, I_WORK, NQ, NY, Vehicle, dof, rk4_step};
+use crate::dynamics::{Diag, I_WORK, Multirate, NQ, NY, Vehicle, dof, multirate_step, rk4_step};
 use crate::setup::build;
-use crate::variables::{INTEGERS, R, REALS};
+use crate::variables::{I, INTEGERS, R, REALS};
 use fmi2::{Context, ModelError, StateError, StateReader, StateWriter, Values, Variable};
 
 #[derive(Debug, Clone)]
@@ -17,8 +17,10 @@ pub struct MotorCar {
     /// energy) lag the state until a getter asks for one of them.
     diagnostics_stale: bool,
     h: f64,
-    /// RK4 scratch (not part of the state).
+    multirate: bool,
+    /// Integrator scratch (not part of the state).
     scratch: Box<[[f64; NY]; 5]>,
+    multirate_scratch: Box<Multirate>,
 }
 
 /// Outputs read straight from the state, kept current after every step; the others are
@@ -199,7 +201,9 @@ impl fmi2::Model for MotorCar {
             energy0: 0.0,
             diagnostics_stale: false,
             h: 2e-5,
+            multirate: true,
             scratch: Box::new([[0.0; NY]; 5]),
+            multirate_scratch: Box::default(),
         }
     }
 
@@ -220,8 +224,9 @@ impl fmi2::Model for MotorCar {
         }
         self.y = vec![0.0; NY];
         running_state(&veh, v0, &mut self.y);
-        self.energy0 = veh.energy(&vec![0.0; NY]);
+        self.energy0 = veh.energy(&self.y);
         self.h = v[R::h_int];
+        self.multirate = v[I::multirate] == 1;
         self.vehicle = Some(Box::new(veh));
         self.write_outputs(v);
         Ok(())
@@ -239,11 +244,20 @@ impl fmi2::Model for MotorCar {
             .vehicle
             .as_deref()
             .expect("initialised before stepping");
-        let n = (h / self.h * (1.0 + 1e-12)).floor() as usize;
+        let mut done = 0.0;
+        if self.multirate {
+            let big = 2.0 * self.h;
+            let n = (h / big * (1.0 + 1e-12)).floor() as usize;
+            for _ in 0..n {
+                multirate_step(veh, &mut self.y, &tm, big, &mut self.multirate_scratch);
+            }
+            done = n as f64 * big;
+        }
+        let n = ((h - done) / self.h * (1.0 + 1e-12)).floor() as usize;
         for _ in 0..n {
             rk4_step(veh, &mut self.y, &tm, self.h, &mut self.scratch);
         }
-        let rest = h - n as f64 * self.h;
+        let rest = h - done - n as f64 * self.h;
         if rest > 1e-9 * self.h {
             rk4_step(veh, &mut self.y, &tm, rest, &mut self.scratch);
         }
@@ -285,6 +299,7 @@ impl fmi2::Model for MotorCar {
         self.energy0 = r.f64()?;
         r.f64s_into(&mut self.y)?;
         self.h = v[R::h_int];
+        self.multirate = v[I::multirate] == 1;
         self.vehicle = if initialised {
             Some(Box::new(
                 build(v).map_err(|e| StateError::Malformed(e.to_string()))?,

@@ -252,6 +252,14 @@ pub fn build(v: &Values) -> Result<Vehicle, ModelError> {
     if p.pos(R::h_int)? > 1e-3 {
         return Err(invalid("h_int", v[R::h_int], "a value in (0, 1e-3] s"));
     }
+    let multirate = v[I::multirate];
+    if !(0..=1).contains(&multirate) {
+        return Err(ModelError::Parameter {
+            name: "multirate",
+            value: multirate.to_string(),
+            expected: "0 (single-rate RK4) or 1 (multirate)".into(),
+        });
+    }
     let adhesion = v[I::adhesion];
     if !(0..=1).contains(&adhesion) {
         return Err(ModelError::Parameter {
@@ -516,9 +524,30 @@ pub fn build(v: &Values) -> Result<Vehicle, ModelError> {
     }
     // Eq. (15) with v in m/s: w = a + b (3.6 v) + c (3.6 v)².
     let resistance = [v[R::res_a], v[R::res_b] * 3.6, v[R::res_c] * 3.6 * 3.6];
+    // Elements of the secondary suspension have both ends on the frames and the body.
+    let on_body_or_frame = |a: &crate::dynamics::Attach| {
+        a.pitch_dof() == dof::BODY + 4
+            || a.pitch_dof() == dof::frame(0) + 4
+            || a.pitch_dof() == dof::frame(1) + 4
+    };
+    let (secondary, primary): (Vec<Element>, Vec<Element>) = el
+        .iter()
+        .partition(|e| on_body_or_frame(&e.i) && on_body_or_frame(&e.j));
+    let fast_elements = el
+        .iter()
+        .filter(|e| {
+            [e.i.pitch_dof(), e.j.pitch_dof()]
+                .iter()
+                .any(|d| (dof::gearbox(0)..=dof::gearbox(3)).contains(d))
+        })
+        .copied()
+        .collect();
     Ok(Vehicle {
         mass,
-        elements: el,
+        fast_elements,
+        inv_mass: mass.map(|m| 1.0 / m),
+        primary,
+        secondary,
         contact,
         drive,
         k_ar: v[R::k_ar],

@@ -214,10 +214,11 @@ fmi2::variable_table! { real: pub enum R, pub static REALS {
     Psi_w1 => V::output("Psi_w1", "rad", "Yaw of wheelset 1, rad, positive = nose left"),
     F_res => V::output("F_res", "N", "Running resistance Eq. (15) on the car, N, positive = opposing forward motion").display("kN"),
     P_motors => V::output("P_motors", "W", "Power of the four motor torques T_m*omega_m, W, positive = motoring").display("kW"),
-    E_mech => V::output("E_mech", "J", "Mechanical energy of the car: kinetic + gravity + elastic, J, relative to static equilibrium at rest").display("kJ"),
+    E_mech => V::output("E_mech", "J", "Mechanical energy of the car: kinetic + gravity + elastic, J, relative to the initial state").display("kJ"),
     W_net => V::output("W_net", "J", "Integral of motor and resistance power minus all dissipation since initialisation, J (E_mech - E_mech(0) - W_net is the energy residual)").display("kJ"),
 } }
 
 fmi2::variable_table! { integer: pub enum I, pub static INTEGERS {
+    multirate => V::integer_parameter("multirate", 1, "Integrator: 1 = multirate RK4 (drive trains at h_int, everything else at 2 h_int, contact torque on the spins linearised over the slow step), 0 = single-rate RK4 of all 66 DOF at h_int. [E]"),
     adhesion => V::integer_parameter("adhesion", 0, "Rail condition of the Polach creep law: 0 = dry, 1 = wet. [M] Polach 2005 parameter sets"),
 } }

@@ -56,9 +56,13 @@ fn every_parameter_names_its_source() {
 #[test]
 fn per_wheel_outputs_are_declared_in_runs() {
     use fmu_vehicle::variables::{R, REALS};
-    let wheels: Vec<String> = (1..=4).flat_map(|j| ["L", "R"].map(|s| format!("{j}{s}"))).collect();
+    let wheels: Vec<String> = (1..=4)
+        .flat_map(|j| ["L", "R"].map(|s| format!("{j}{s}")))
+        .collect();
     let drives: Vec<String> = (1..=4).map(|j| j.to_string()).collect();
-    let bogies: Vec<String> = (1..=2).flat_map(|k| ["L", "R"].map(|s| format!("{k}{s}"))).collect();
+    let bogies: Vec<String> = (1..=2)
+        .flat_map(|k| ["L", "R"].map(|s| format!("{k}{s}")))
+        .collect();
     let runs: [(R, &str, &[String]); 18] = [
         (R::omega_m1, "omega_m", &drives),
         (R::omega_w1, "omega_w", &drives),
@@ -76,7 +80,7 @@ fn per_wheel_outputs_are_declared_in_runs() {
         (R::T_gear_axle1, "T_gear_axle", &drives),
         (R::F_as1L, "F_as", &bogies),
         (R::F_pz1L, "F_pz", &wheels),
-        (R::F_tr1, "F_tr", &drives[..2].to_vec()),
+        (R::F_tr1, "F_tr", &drives[..2]),
         (R::F_yd1L, "F_yd", &bogies),
     ];
     for (first, stem, suffixes) in runs {

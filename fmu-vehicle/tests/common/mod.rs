@@ -55,7 +55,9 @@ impl Car {
         self.inst.do_step(t, self.h).expect("step");
         let vrs: Vec<u32> = (0..fmu_vehicle::variables::REALS.len() as u32).collect();
         let mut out = vec![0.0; vrs.len()];
-        self.inst.get("fmi2GetReal", Kind::Real, &vrs, &mut out, |v| &v.reals).unwrap();
+        self.inst
+            .get("fmi2GetReal", Kind::Real, &vrs, &mut out, |v| &v.reals)
+            .unwrap();
     }
     pub fn run(&mut self, duration: f64, mut f: impl FnMut(&Car)) {
         let n = (duration / self.h).round() as usize;
