@@ -18,6 +18,7 @@
 pub mod doc;
 pub mod error;
 pub mod ffi;
+pub mod golden;
 pub mod guid;
 pub mod instance;
 pub mod logger;

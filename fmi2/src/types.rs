@@ -62,6 +62,17 @@ pub struct fmi2CallbackFunctions {
     pub componentEnvironment: fmi2ComponentEnvironment,
 }
 
+impl fmi2CallbackFunctions {
+    /// No callbacks at all (no logger): for benchmarks and tests that drive an FMU directly.
+    pub const NONE: fmi2CallbackFunctions = fmi2CallbackFunctions {
+        logger: None,
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    };
+}
+
 /// The version string returned by `fmi2GetVersion`.
 pub const FMI_VERSION: &std::ffi::CStr = c"2.0";
 /// The platform string returned by `fmi2GetTypesPlatform`.

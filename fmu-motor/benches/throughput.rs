@@ -13,13 +13,7 @@ use std::ffi::CString;
 use std::time::Instant;
 
 fn run(seconds: f64) -> (f64, f64) {
-    let cb = fmi2CallbackFunctions {
-        logger: None,
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    };
+    let cb = fmi2CallbackFunctions::NONE;
     let guid = CString::new(fmi2::guid::guid::<fmu_motor::TractionMotor>()).unwrap();
     let h = 1e-4;
     let n = (seconds / h).round() as usize;

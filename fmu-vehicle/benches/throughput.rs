@@ -11,13 +11,7 @@ use std::ffi::CString;
 use std::time::Instant;
 
 fn run(seconds: f64, multirate: i32) -> (f64, f64) {
-    let cb = fmi2CallbackFunctions {
-        logger: None,
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    };
+    let cb = fmi2CallbackFunctions::NONE;
     let guid = CString::new(fmi2::guid::guid::<fmu_vehicle::MotorCar>()).unwrap();
     let h = 1e-4;
     let ins = [R::T_m1, R::T_m2, R::T_m3, R::T_m4].map(|r| r.vr());

@@ -38,29 +38,7 @@ struct Car {
 
 impl Car {
     fn new() -> Car {
-        let log = Box::new(Mutex::new(Vec::new()));
-        let cb: LoggerFn = logger;
-        let cb = Box::new(fmi2CallbackFunctions {
-            // SAFETY: the FMU passes no format arguments, so the fixed-argument callback is
-            // called correctly on this platform's C ABI.
-            logger: Some(unsafe { std::mem::transmute::<LoggerFn, fmi2CallbackLogger>(cb) }),
-            allocateMemory: None,
-            freeMemory: None,
-            stepFinished: None,
-            componentEnvironment: &*log as *const Log as *mut c_void,
-        });
-        let guid = CString::new(fmi2::guid::guid::<fmu_vehicle::MotorCar>()).unwrap();
-        let c = unsafe {
-            fmi2Instantiate(
-                c"car".as_ptr(),
-                fmi2CoSimulation,
-                guid.as_ptr(),
-                std::ptr::null(),
-                &*cb,
-                0,
-                0,
-            )
-        };
+        let (c, log, cb) = instantiate(None);
         assert!(!c.is_null());
         unsafe {
             assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
@@ -68,6 +46,7 @@ impl Car {
         }
         Car { c, log, _cb: cb }
     }
+
     fn set(&self, r: R, x: f64) -> fmi2Status {
         unsafe { fmi2SetReal(self.c, &r.vr(), 1, &x) }
     }
@@ -201,27 +180,28 @@ fn state_serialization_continues_bit_identically() {
     }
 }
 
-fn instantiate_with(
-    resources: &std::path::Path,
+/// Instantiates MotorCar with a capturing logger and, optionally, a resources folder.
+fn instantiate(
+    resources: Option<&std::path::Path>,
 ) -> (fmi2Component, Box<Log>, Box<fmi2CallbackFunctions>) {
     let log = Box::new(Mutex::new(Vec::new()));
     let cb: LoggerFn = logger;
     let cb = Box::new(fmi2CallbackFunctions {
-        // SAFETY: as in `Car::new`.
+        // SAFETY: the FMU passes no format arguments, so the fixed-argument callback is
+        // called correctly on this platform's C ABI.
         logger: Some(unsafe { std::mem::transmute::<LoggerFn, fmi2CallbackLogger>(cb) }),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
         componentEnvironment: &*log as *const Log as *mut c_void,
+        ..fmi2CallbackFunctions::NONE
     });
     let guid = CString::new(fmi2::guid::guid::<fmu_vehicle::MotorCar>()).unwrap();
-    let uri = CString::new(format!("file://{}", resources.display())).unwrap();
+    let uri = resources.map(|r| CString::new(format!("file://{}", r.display())).unwrap());
+    let res = uri.as_ref().map_or(std::ptr::null(), |u| u.as_ptr());
     let c = unsafe {
         fmi2Instantiate(
             c"car".as_ptr(),
             fmi2CoSimulation,
             guid.as_ptr(),
-            uri.as_ptr(),
+            res,
             &*cb,
             0,
             0,
@@ -240,7 +220,7 @@ fn parameter_file_in_resources_sets_defaults_and_fmi_setters_win() {
         "# lighter body, wet rail\nm_c = 35_100.0\nadhesion = 1\nlambda = 0.1 # conicity\n",
     )
     .unwrap();
-    let (c, _log, _cb) = instantiate_with(&dir);
+    let (c, _log, _cb) = instantiate(Some(&dir));
     assert!(!c.is_null());
     let read = |r: R| {
         let mut x = 0.0;
@@ -279,7 +259,7 @@ fn parameter_file_in_resources_sets_defaults_and_fmi_setters_win() {
         ("[car]\n", "tables are not supported"),
     ] {
         std::fs::write(&file, text).unwrap();
-        let (c, log, _cb) = instantiate_with(&dir);
+        let (c, log, _cb) = instantiate(Some(&dir));
         assert!(c.is_null(), "{text} accepted");
         let msgs = log.lock().unwrap();
         assert!(

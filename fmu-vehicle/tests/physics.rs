@@ -474,13 +474,27 @@ fn multirate_integration_matches_single_rate_rk4() {
             car.torque(2500.0);
             let mut mesh = 0.0;
             car.run(0.5, |c| mesh += c.get(R::F_mesh1).powi(2));
-            (car.get(R::v), car.get(R::omega_m1), mesh.sqrt(), car.get(R::E_mech) - car.get(R::W_net))
+            (
+                car.get(R::v),
+                car.get(R::omega_m1),
+                mesh.sqrt(),
+                car.get(R::E_mech) - car.get(R::W_net),
+            )
         };
         let (single, multi) = (run(0), run(1));
-        assert!((multi.0 - single.0).abs() < 1e-4 * single.0.max(1.0), "v {v0}: {multi:?} vs {single:?}");
+        assert!(
+            (multi.0 - single.0).abs() < 1e-4 * single.0.max(1.0),
+            "v {v0}: {multi:?} vs {single:?}"
+        );
         // The rotor speed carries the start-up torsional oscillation: compare to 0.2 %.
-        assert!((multi.1 - single.1).abs() < 2e-3 * single.1, "ω_m {v0}: {multi:?} vs {single:?}");
-        assert!((multi.2 - single.2).abs() < 2e-3 * single.2, "mesh force {v0}: {multi:?} vs {single:?}");
+        assert!(
+            (multi.1 - single.1).abs() < 2e-3 * single.1,
+            "ω_m {v0}: {multi:?} vs {single:?}"
+        );
+        assert!(
+            (multi.2 - single.2).abs() < 2e-3 * single.2,
+            "mesh force {v0}: {multi:?} vs {single:?}"
+        );
         assert!(multi.3.abs() < 1.0, "energy residual {} J", multi.3);
     }
 }
