@@ -1,0 +1,229 @@
+//! The export layer on its own, with two tiny models: a first-order lag `dy/dt = (u − y)/τ`
+//! integrated exactly, and the same with one variable renamed (for the GUID).
+
+use fmi2::instance::{CALL_TABLE, Instance};
+use fmi2::{
+    Context, Kind, Logger, Model, ModelError, StateError, StateReader, StateWriter, Values,
+    Variable as V,
+};
+
+fmi2::variable_table! { real: pub enum R, pub static REALS {
+    tau => V::parameter("tau", 0.5, "s", "Time constant, s. [E]"),
+    u => V::input("u", 1.0, "1", "Input, 1"),
+    y => V::output("y", "1", "Output, 1"),
+} }
+
+fmi2::variable_table! { real: pub enum R2, pub static REALS2 {
+    tau => V::parameter("tau", 0.5, "s", "Time constant, s. [E]"),
+    u => V::input("u", 1.0, "1", "Input, 1"),
+    y_renamed => V::output("y_renamed", "1", "Output, 1"),
+} }
+
+#[derive(Clone)]
+struct Lag {
+    y: f64,
+}
+
+macro_rules! lag_model {
+    ($t:ident, $name:literal, $table:ident) => {
+        impl Model for $t {
+            const INFO: fmi2::ModelInfo = info_const($name);
+            fn reals() -> &'static [fmi2::Variable] {
+                $table
+            }
+            fn integers() -> &'static [fmi2::Variable] {
+                &[]
+            }
+            fn booleans() -> &'static [fmi2::Variable] {
+                &[]
+            }
+            fn new() -> Self {
+                $t { y: 0.0 }
+            }
+            fn initialize(
+                &mut self,
+                v: &mut Values,
+                _t: f64,
+                _c: &Context,
+            ) -> Result<(), ModelError> {
+                if !(v.reals[0] > 0.0) {
+                    return Err(ModelError::Parameter {
+                        name: "tau",
+                        value: v.reals[0].to_string(),
+                        expected: "> 0".into(),
+                    });
+                }
+                v.reals[2] = self.y;
+                Ok(())
+            }
+            fn do_step(
+                &mut self,
+                v: &mut Values,
+                _t: f64,
+                h: f64,
+                _c: &Context,
+            ) -> Result<(), ModelError> {
+                let (tau, u) = (v.reals[0], v.reals[1]);
+                self.y = u + (self.y - u) * (-h / tau).exp();
+                v.reals[2] = self.y;
+                Ok(())
+            }
+            fn save(&self, w: &mut StateWriter) {
+                w.f64(self.y);
+            }
+            fn load(&mut self, r: &mut StateReader, _v: &Values) -> Result<(), StateError> {
+                self.y = r.f64()?;
+                Ok(())
+            }
+        }
+    };
+}
+
+const fn info_const(name: &'static str) -> fmi2::ModelInfo {
+    fmi2::ModelInfo {
+        model_name: name,
+        model_identifier: name,
+        description: "first-order lag",
+        author: "test",
+        version: "0",
+        copyright: "test",
+        license: "test",
+        default_experiment: fmi2::DefaultExperiment {
+            start_time: 0.0,
+            stop_time: 1.0,
+            step_size: 0.01,
+        },
+    }
+}
+
+lag_model!(Lag, "Lag", REALS);
+
+#[derive(Clone)]
+struct Lag2 {
+    y: f64,
+}
+lag_model!(Lag2, "Lag", REALS2);
+
+fn instance() -> Instance<Lag> {
+    let log = Logger::new(None, std::ptr::null_mut(), "lag", false);
+    let mut i = Instance::<Lag>::new(log, true, &fmi2::guid::guid::<Lag>(), None).unwrap();
+    i.setup_experiment(0.0, Some(10.0)).unwrap();
+    i.enter_initialization_mode().unwrap();
+    i.exit_initialization_mode().unwrap();
+    i
+}
+
+#[test]
+fn steps_follow_the_closed_form_and_carry_time_exactly() {
+    let mut i = instance();
+    let mut t = 0.0;
+    for h in [0.1, 0.013, 0.5, 0.387] {
+        i.do_step(t, h).unwrap();
+        t += h;
+    }
+    let expected = 1.0 - (-t / 0.5f64).exp();
+    assert!((i.values()[R::y] - expected).abs() < 1e-14);
+    assert!(
+        i.do_step(t + 1e-3, 0.1).is_err(),
+        "a gap in communication points is refused"
+    );
+    assert!(i.do_step(t, 20.0).is_err(), "beyond stopTime");
+}
+
+#[test]
+fn guid_follows_the_interface() {
+    let a = fmi2::guid::guid::<Lag>();
+    assert_eq!(a, fmi2::guid::guid::<Lag>());
+    assert_ne!(a, fmi2::guid::guid::<Lag2>());
+    assert_eq!(a.len(), 38);
+    assert!(a.starts_with('{') && a.ends_with('}'));
+}
+
+#[test]
+fn model_description_lists_outputs_and_units() {
+    let xml = fmi2::xml::model_description::<Lag>().unwrap();
+    assert!(
+        xml.contains(r#"<Unit name="s">"#) && !xml.contains(r#"<Unit name="Hz">"#),
+        "only used units"
+    );
+    assert!(xml.contains(r#"<Outputs>"#) && xml.contains(r#"<Unknown index="3"/>"#));
+    assert!(xml.find("<UnitDefinitions>").unwrap() < xml.find("<LogCategories>").unwrap());
+    assert!(xml.find("<LogCategories>").unwrap() < xml.find("<ModelVariables>").unwrap());
+}
+
+#[test]
+fn call_table_has_the_34_functions_once() {
+    let mut names: Vec<&str> = CALL_TABLE.iter().map(|(n, _)| *n).collect();
+    names.sort();
+    names.dedup();
+    assert_eq!(names.len(), 34);
+}
+
+#[test]
+fn serialized_state_round_trips_and_rejects_damage() {
+    let mut i = instance();
+    i.do_step(0.0, 0.2).unwrap();
+    let bytes = Instance::<Lag>::serialize(&i.snapshot());
+    let s = Instance::<Lag>::deserialize(&bytes).unwrap();
+    let mut j = instance();
+    j.restore(&s);
+    i.do_step(0.2, 0.3).unwrap();
+    j.do_step(0.2, 0.3).unwrap();
+    assert_eq!(i.values()[R::y].to_bits(), j.values()[R::y].to_bits());
+    assert!(matches!(
+        Instance::<Lag>::deserialize(&bytes[..bytes.len() - 3]),
+        Err(StateError::Truncated { .. })
+    ));
+    let mut extra = bytes.clone();
+    extra.push(0);
+    assert!(matches!(
+        Instance::<Lag>::deserialize(&extra),
+        Err(StateError::Malformed(_))
+    ));
+    assert!(matches!(
+        Instance::<Lag2>::deserialize(&bytes),
+        Err(StateError::WrongModel { .. })
+    ));
+}
+
+#[test]
+fn parameter_files_parse_and_name_bad_lines() {
+    let mut v = Values::from_start(REALS, &[], &[]);
+    let n = fmi2::params_file::apply(
+        "# c\n\ntau = 2_0.5 # comment\n",
+        "p.toml",
+        [REALS, &[], &[]],
+        &mut v,
+    )
+    .unwrap();
+    assert_eq!((n, v[R::tau]), (1, 20.5));
+    let e = fmi2::params_file::apply("tau 3\n", "p.toml", [REALS, &[], &[]], &mut v).unwrap_err();
+    assert!(e.starts_with("p.toml:1: expected 'name = value'"), "{e}");
+    let e = fmi2::params_file::apply("u = 3\n", "p.toml", [REALS, &[], &[]], &mut v).unwrap_err();
+    assert!(e.contains("'u' has causality input"), "{e}");
+}
+
+#[test]
+fn setters_respect_causality_and_phase() {
+    let mut i = instance();
+    assert!(
+        i.set("fmi2SetReal", Kind::Real, &[R::u.vr()], &[2.0], |v| &mut v
+            .reals)
+            .is_ok()
+    );
+    assert!(
+        i.set("fmi2SetReal", Kind::Real, &[R::tau.vr()], &[2.0], |v| {
+            &mut v.reals
+        })
+        .is_err()
+    );
+    assert!(
+        i.set("fmi2SetReal", Kind::Real, &[R::y.vr()], &[2.0], |v| &mut v
+            .reals)
+            .is_err()
+    );
+    assert!(
+        i.set("fmi2SetReal", Kind::Real, &[7], &[2.0], |v| &mut v.reals)
+            .is_err()
+    );
+}
