@@ -46,7 +46,7 @@ macro_rules! lag_model {
                 _t: f64,
                 _c: &Context,
             ) -> Result<(), ModelError> {
-                if !(v.reals[0] > 0.0) {
+                if v.reals[0].is_nan() || v.reals[0] <= 0.0 {
                     return Err(ModelError::Parameter {
                         name: "tau",
                         value: v.reals[0].to_string(),
