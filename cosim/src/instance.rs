@@ -1,0 +1,209 @@
+//! A safe handle on one FMU instance: every call checks the status and turns an error into
+//! an [`Error::Call`] that names the instance, the function and the FMU's last message.
+
+use crate::error::{Error, Result};
+use crate::fmu::Fmu;
+use fmi2::types::*;
+use std::ffi::{CStr, CString, c_char, c_int, c_void};
+use std::sync::{Arc, Mutex};
+
+type Log = Mutex<Vec<String>>;
+type LoggerFn =
+    unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char);
+
+/// The logger handed to FMUs. FMI declares it C-variadic; Rust cannot define variadic
+/// functions, so this one takes the fixed arguments only and records the message as sent
+/// (format arguments, if an FMU passes any, are not expanded). On x86-64 and AArch64 Linux a
+/// variadic call of a fixed-argument function is well defined for the fixed arguments.
+unsafe extern "C" fn logger(
+    env: *mut c_void,
+    _name: *const c_char,
+    status: c_int,
+    category: *const c_char,
+    message: *const c_char,
+) {
+    if env.is_null() || message.is_null() {
+        return;
+    }
+    // SAFETY: env is the instance's `Log`, alive as long as the instance; strings are C strings.
+    let log = unsafe { &*(env as *const Log) };
+    let text = |p: *const c_char| {
+        if p.is_null() {
+            String::new()
+        } else {
+            unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+        }
+    };
+    let status = match status {
+        0 => "ok",
+        1 => "warning",
+        2 => "discard",
+        3 => "error",
+        4 => "fatal",
+        _ => "pending",
+    };
+    let line = format!(
+        "[{status}] [{}] {}",
+        text(category),
+        text(message).replace("%%", "%")
+    );
+    if let Ok(mut l) = log.lock() {
+        l.push(line);
+    }
+}
+
+pub struct Instance {
+    pub name: String,
+    pub fmu: Arc<Fmu>,
+    c: fmi2Component,
+    log: Box<Log>,
+    _callbacks: Box<fmi2CallbackFunctions>,
+}
+
+// SAFETY: an instance is driven from one thread at a time (FMI's rule); the FMU declares
+// canBeInstantiatedOnlyOncePerProcess=false, checked at instantiation.
+unsafe impl Send for Instance {}
+
+fn status_name(s: c_int) -> &'static str {
+    match s {
+        0 => "fmi2OK",
+        1 => "fmi2Warning",
+        2 => "fmi2Discard",
+        3 => "fmi2Error",
+        4 => "fmi2Fatal",
+        5 => "fmi2Pending",
+        _ => "an invalid status",
+    }
+}
+
+impl Instance {
+    pub fn new(fmu: Arc<Fmu>, name: &str) -> Result<Instance> {
+        let log: Box<Log> = Box::new(Mutex::new(Vec::new()));
+        let cb: LoggerFn = logger;
+        let callbacks = Box::new(fmi2CallbackFunctions {
+            // SAFETY: see `logger`.
+            logger: Some(unsafe { std::mem::transmute::<LoggerFn, fmi2CallbackLogger>(cb) }),
+            componentEnvironment: &*log as *const Log as *mut c_void,
+            ..fmi2CallbackFunctions::NONE
+        });
+        let cname = CString::new(name)
+            .map_err(|_| Error::Io(format!("instance name '{name}' contains NUL")))?;
+        let guid = CString::new(fmu.md().guid.clone())
+            .map_err(|_| Error::Io("GUID contains NUL".into()))?;
+        let res = CString::new(fmu.resource_uri())
+            .map_err(|_| Error::Io("resource path contains NUL".into()))?;
+        // SAFETY: valid C strings and callbacks that outlive the instance.
+        let c = unsafe {
+            (fmu.f.fmi2Instantiate)(
+                cname.as_ptr(),
+                fmi2CoSimulation,
+                guid.as_ptr(),
+                res.as_ptr(),
+                &*callbacks,
+                0,
+                0,
+            )
+        };
+        let inst = Instance {
+            name: name.to_string(),
+            fmu,
+            c,
+            log,
+            _callbacks: callbacks,
+        };
+        if c.is_null() {
+            return Err(Error::Call {
+                instance: inst.name.clone(),
+                function: "fmi2Instantiate",
+                status: "NULL",
+                log: inst.last_message(),
+            });
+        }
+        Ok(inst)
+    }
+
+    /// The last message the FMU logged, as ": message", or "".
+    pub fn last_message(&self) -> String {
+        self.log
+            .lock()
+            .ok()
+            .and_then(|l| l.last().cloned())
+            .map(|m| format!(": {m}"))
+            .unwrap_or_default()
+    }
+
+    fn check(&self, function: &'static str, status: c_int) -> Result<()> {
+        if status <= fmi2Warning {
+            Ok(())
+        } else {
+            Err(Error::Call {
+                instance: self.name.clone(),
+                function,
+                status: status_name(status),
+                log: self.last_message(),
+            })
+        }
+    }
+
+    pub fn setup_experiment(&mut self, start: f64) -> Result<()> {
+        // SAFETY: a live instance.
+        let s = unsafe { (self.fmu.f.fmi2SetupExperiment)(self.c, 0, 0.0, start, 0, 0.0) };
+        self.check("fmi2SetupExperiment", s)
+    }
+    pub fn enter_initialization_mode(&mut self) -> Result<()> {
+        // SAFETY: a live instance.
+        let s = unsafe { (self.fmu.f.fmi2EnterInitializationMode)(self.c) };
+        self.check("fmi2EnterInitializationMode", s)
+    }
+    pub fn exit_initialization_mode(&mut self) -> Result<()> {
+        // SAFETY: a live instance.
+        let s = unsafe { (self.fmu.f.fmi2ExitInitializationMode)(self.c) };
+        self.check("fmi2ExitInitializationMode", s)
+    }
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<()> {
+        assert_eq!(vrs.len(), values.len());
+        // SAFETY: matching lengths.
+        let s =
+            unsafe { (self.fmu.f.fmi2SetReal)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
+        self.check("fmi2SetReal", s)
+    }
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<()> {
+        assert_eq!(vrs.len(), out.len());
+        // SAFETY: matching lengths.
+        let s =
+            unsafe { (self.fmu.f.fmi2GetReal)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+        self.check("fmi2GetReal", s)
+    }
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<()> {
+        assert_eq!(vrs.len(), values.len());
+        // SAFETY: matching lengths.
+        let s = unsafe {
+            (self.fmu.f.fmi2SetInteger)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr())
+        };
+        self.check("fmi2SetInteger", s)
+    }
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<()> {
+        let v: Vec<c_int> = values.iter().map(|&b| c_int::from(b)).collect();
+        // SAFETY: matching lengths.
+        let s = unsafe { (self.fmu.f.fmi2SetBoolean)(self.c, vrs.as_ptr(), vrs.len(), v.as_ptr()) };
+        self.check("fmi2SetBoolean", s)
+    }
+    pub fn do_step(&mut self, t: f64, h: f64) -> Result<()> {
+        // SAFETY: a live instance.
+        let s = unsafe { (self.fmu.f.fmi2DoStep)(self.c, t, h, 1) };
+        self.check("fmi2DoStep", s)
+    }
+    pub fn terminate(&mut self) -> Result<()> {
+        // SAFETY: a live instance.
+        let s = unsafe { (self.fmu.f.fmi2Terminate)(self.c) };
+        self.check("fmi2Terminate", s)
+    }
+}
+
+impl Drop for Instance {
+    fn drop(&mut self) {
+        // SAFETY: the instance is live and freed once; the FMU (and library) outlives it
+        // through the Arc.
+        unsafe { (self.fmu.f.fmi2FreeInstance)(self.c) };
+    }
+}

@@ -1,0 +1,13 @@
+//! # cosim: a co-simulation master for FMI 2.0 Co-Simulation FMUs
+//!
+//! [`fmu`] imports an FMU like any tool (unzip, modelDescription.xml with quick-xml,
+//! `dlopen`, all 34 functions); [`instance`] is a safe handle on one instance; [`scenario`]
+//! reads the TOML scenario; [`master`] couples the instances (Gauss–Seidel or Jacobi),
+//! runs the phases and streams results to fmpy-readable CSV files.
+
+pub mod error;
+pub mod fmu;
+pub mod instance;
+pub mod master;
+pub mod md;
+pub mod scenario;

@@ -1,0 +1,474 @@
+//! The co-simulation master: resolves the scenario against the FMUs' model descriptions,
+//! initialises the instances, steps them (Gauss–Seidel or Jacobi) through the phases and
+//! streams the recorded variables to CSV.
+//!
+//! Coupling and delays, with communication step h: Gauss–Seidel steps the instances in
+//! `order`; an instance's inputs are set just before its `doStep(t, h)` from the latest
+//! outputs, so an input fed by an instance earlier in the order sees that instance's value
+//! at t + h, one fed by a later one sees its value at t (one-step delay). Jacobi sets every
+//! input from the outputs at t (one-step delay everywhere).
+
+use crate::error::{Error, Result};
+use crate::fmu::Fmu;
+use crate::instance::Instance;
+use crate::md::Kind;
+use crate::scenario::{Algorithm, Condition, Scenario, split_ref};
+use std::collections::BTreeMap;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+/// A resolved real variable: instance index and value reference.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Var {
+    pub inst: usize,
+    pub vr: u32,
+}
+
+struct Connection {
+    from: Var,
+    to: Var,
+}
+
+struct Recorder {
+    file: std::io::BufWriter<std::fs::File>,
+    every: u64,
+    vars: Vec<Var>,
+    /// The recorded variables grouped by instance, read when this recorder samples.
+    fetch: Vec<(usize, Vec<u32>)>,
+}
+
+/// Summary of a run.
+#[derive(Debug, Clone)]
+pub struct Summary {
+    pub simulated: f64,
+    pub wall: f64,
+    /// Wall time spent inside the FMUs' doStep.
+    pub in_fmus: f64,
+    /// Start time of each phase entered, with its name.
+    pub phases: Vec<(String, f64)>,
+    pub outputs: Vec<PathBuf>,
+}
+
+pub struct System {
+    pub scenario: Scenario,
+    instances: Vec<Instance>,
+    order: Vec<usize>,
+    connections: Vec<Connection>,
+    /// Latest value of every real read, per instance, indexed by value reference.
+    cache: Vec<Vec<f64>>,
+    /// Per instance: the reals to read after each of its steps (coupling, conditions).
+    reads: Vec<Vec<u32>>,
+}
+
+fn scenario_err(s: &str, message: String) -> Error {
+    Error::Scenario {
+        path: s.to_string(),
+        message,
+    }
+}
+
+impl System {
+    /// Loads the FMUs, instantiates and initialises (parameters set in initialization mode).
+    pub fn build(scenario: Scenario, scenario_path: &Path) -> Result<System> {
+        let sp = scenario_path.display().to_string();
+        let mut fmus: BTreeMap<String, Arc<Fmu>> = BTreeMap::new();
+        for (key, path) in &scenario.fmus {
+            fmus.insert(key.clone(), Arc::new(Fmu::load(path)?));
+        }
+        let mut instances = Vec::new();
+        for spec in &scenario.instances {
+            let fmu = fmus.get(&spec.fmu).ok_or_else(|| {
+                scenario_err(
+                    &sp,
+                    format!("instance '{}' uses unknown fmu '{}'", spec.name, spec.fmu),
+                )
+            })?;
+            if instances.iter().any(|i: &Instance| i.name == spec.name) {
+                return Err(scenario_err(
+                    &sp,
+                    format!("instance '{}' is declared twice", spec.name),
+                ));
+            }
+            instances.push(Instance::new(fmu.clone(), &spec.name)?);
+        }
+        let mut sys = System {
+            order: Vec::new(),
+            connections: Vec::new(),
+            cache: instances
+                .iter()
+                .map(|i| {
+                    let n = i
+                        .fmu
+                        .md()
+                        .variables
+                        .iter()
+                        .filter(|v| v.kind == Kind::Real)
+                        .map(|v| v.value_reference as usize + 1)
+                        .max();
+                    vec![f64::NAN; n.unwrap_or(0)]
+                })
+                .collect(),
+            reads: vec![Vec::new(); instances.len()],
+            instances,
+            scenario,
+        };
+        sys.order = if sys.scenario.simulation.order.is_empty() {
+            (0..sys.instances.len()).collect()
+        } else {
+            let mut o = Vec::new();
+            for n in sys.scenario.simulation.order.clone() {
+                o.push(sys.instance_index(&sp, &n)?);
+            }
+            if o.len() != sys.instances.len() {
+                return Err(scenario_err(
+                    &sp,
+                    "simulation.order must name every instance once".into(),
+                ));
+            }
+            o
+        };
+        for c in sys.scenario.connections.clone() {
+            let (l, r) = c
+                .split_once("->")
+                .ok_or_else(|| scenario_err(&sp, format!("connection '{c}' needs 'a.x -> b.y'")))?;
+            let from = sys.resolve(&sp, l, &["output"])?;
+            let to = sys.resolve(&sp, r, &["input"])?;
+            sys.connections.push(Connection { from, to });
+            sys.read(from);
+        }
+        for i in 0..sys.instances.len() {
+            let inst = &mut sys.instances[i];
+            inst.setup_experiment(0.0)?;
+            inst.enter_initialization_mode()?;
+            let spec = sys.scenario.instances[i].clone();
+            for (name, value) in &spec.parameters {
+                sys.set_start(&sp, i, name, value)?;
+            }
+            sys.instances[i].exit_initialization_mode()?;
+        }
+        Ok(sys)
+    }
+
+    fn instance_index(&self, sp: &str, name: &str) -> Result<usize> {
+        self.instances
+            .iter()
+            .position(|i| i.name == name)
+            .ok_or_else(|| scenario_err(sp, format!("unknown instance '{name}'")))
+    }
+
+    /// `instance.variable` of type Real with one of `causalities` (empty: any).
+    pub fn resolve(&self, sp: &str, text: &str, causalities: &[&str]) -> Result<Var> {
+        let (i, v) = split_ref(text).ok_or_else(|| {
+            scenario_err(sp, format!("'{}' is not 'instance.variable'", text.trim()))
+        })?;
+        let inst = self.instance_index(sp, i)?;
+        let md = self.instances[inst].fmu.md();
+        let sv = md.variable(v).ok_or_else(|| {
+            scenario_err(
+                sp,
+                format!("'{}' has no variable '{v}' ({})", i, md.model_name),
+            )
+        })?;
+        if sv.kind != Kind::Real {
+            return Err(scenario_err(
+                sp,
+                format!(
+                    "'{}' is {:?}, only Real variables can be connected or recorded",
+                    text.trim(),
+                    sv.kind
+                ),
+            ));
+        }
+        if !causalities.is_empty() && !causalities.contains(&sv.causality.as_str()) {
+            return Err(scenario_err(
+                sp,
+                format!(
+                    "'{}' has causality {}, expected {}",
+                    text.trim(),
+                    sv.causality,
+                    causalities.join(" or ")
+                ),
+            ));
+        }
+        Ok(Var {
+            inst,
+            vr: sv.value_reference,
+        })
+    }
+
+    fn set_start(&mut self, sp: &str, inst: usize, name: &str, value: &toml::Value) -> Result<()> {
+        let md = self.instances[inst].fmu.md();
+        let sv = md.variable(name).ok_or_else(|| {
+            scenario_err(
+                sp,
+                format!(
+                    "instance '{}': no parameter '{name}'",
+                    self.instances[inst].name
+                ),
+            )
+        })?;
+        let vr = sv.value_reference;
+        let bad = || {
+            scenario_err(
+                sp,
+                format!(
+                    "instance '{}': '{name}' = {value} has the wrong type ({:?})",
+                    self.instances[inst].name, sv.kind
+                ),
+            )
+        };
+        match (sv.kind, value) {
+            (Kind::Real, toml::Value::Float(x)) => self.instances[inst].set_real(&[vr], &[*x]),
+            (Kind::Real, toml::Value::Integer(x)) => {
+                self.instances[inst].set_real(&[vr], &[*x as f64])
+            }
+            (Kind::Integer | Kind::Enumeration, toml::Value::Integer(x)) => {
+                let x = i32::try_from(*x).map_err(|_| bad())?;
+                self.instances[inst].set_integer(&[vr], &[x])
+            }
+            (Kind::Boolean, toml::Value::Boolean(b)) => {
+                self.instances[inst].set_boolean(&[vr], &[*b])
+            }
+            _ => Err(bad()),
+        }
+    }
+
+    fn read(&mut self, v: Var) {
+        if !self.reads[v.inst].contains(&v.vr) {
+            self.reads[v.inst].push(v.vr);
+        }
+    }
+
+    fn refresh(&mut self, inst: usize) -> Result<()> {
+        let vrs = self.reads[inst].clone();
+        self.fetch(inst, vrs)
+    }
+
+    fn fetch(&mut self, inst: usize, vrs: Vec<u32>) -> Result<()> {
+        if vrs.is_empty() {
+            return Ok(());
+        }
+        let mut out = vec![0.0; vrs.len()];
+        self.instances[inst].get_real(&vrs, &mut out)?;
+        for (vr, x) in vrs.into_iter().zip(out) {
+            self.cache[inst][vr as usize] = x;
+        }
+        Ok(())
+    }
+
+    fn value(&self, v: Var) -> f64 {
+        self.cache[v.inst][v.vr as usize]
+    }
+
+    fn set_inputs(&mut self, inst: usize) -> Result<()> {
+        let (mut vrs, mut vals) = (Vec::new(), Vec::new());
+        for c in self.connections.iter().filter(|c| c.to.inst == inst) {
+            vrs.push(c.to.vr);
+            vals.push(self.value(c.from));
+        }
+        if vrs.is_empty() {
+            Ok(())
+        } else {
+            self.instances[inst].set_real(&vrs, &vals)
+        }
+    }
+
+    /// Runs the phases, recording to `out_dir`. `stop` is polled every step (Ctrl-C).
+    pub fn run(&mut self, sp: &str, out_dir: &Path, stop: &AtomicBool) -> Result<Summary> {
+        std::fs::create_dir_all(out_dir)
+            .map_err(|e| Error::Io(format!("cannot create {}: {e}", out_dir.display())))?;
+        let h = self.scenario.simulation.step;
+        let mut recorders = Vec::new();
+        let mut outputs = Vec::new();
+        for r in self.scenario.record.clone() {
+            let every = (r.interval / h).round();
+            if every < 1.0 || (every * h - r.interval).abs() > 1e-9 * r.interval {
+                return Err(scenario_err(
+                    sp,
+                    format!(
+                        "record '{}': interval {} is not a multiple of the step {h}",
+                        r.file, r.interval
+                    ),
+                ));
+            }
+            let mut vars = Vec::new();
+            let mut fetch: Vec<(usize, Vec<u32>)> = Vec::new();
+            for v in &r.variables {
+                let var = self.resolve(sp, v, &[])?;
+                match fetch.iter_mut().find(|(i, _)| *i == var.inst) {
+                    Some((_, vrs)) => vrs.push(var.vr),
+                    None => fetch.push((var.inst, vec![var.vr])),
+                }
+                vars.push(var);
+            }
+            let path = out_dir.join(&r.file);
+            let f = std::fs::File::create(&path)
+                .map_err(|e| Error::Io(format!("cannot create {}: {e}", path.display())))?;
+            let mut file = std::io::BufWriter::with_capacity(1 << 20, f);
+            let header: Vec<String> = std::iter::once("\"time\"".to_string())
+                .chain(r.variables.iter().map(|v| format!("\"{}\"", v.trim())))
+                .collect();
+            writeln!(file, "{}", header.join(",")).map_err(|e| Error::Io(e.to_string()))?;
+            recorders.push(Recorder {
+                file,
+                every: every as u64,
+                vars,
+                fetch,
+            });
+            outputs.push(path);
+        }
+        let mut phases = Vec::new();
+        for p in self.scenario.phases.clone() {
+            let until = p
+                .until
+                .as_deref()
+                .map(Condition::parse)
+                .transpose()
+                .map_err(|m| scenario_err(sp, m))?;
+            let until = until
+                .map(|c| self.resolve(sp, &c.variable, &[]).map(|v| (c, v)))
+                .transpose()?;
+            if let Some((_, v)) = until {
+                self.read(v);
+            }
+            let mut sets = Vec::new();
+            for (k, x) in &p.set {
+                sets.push((self.resolve(sp, k, &["input", "parameter"])?, *x));
+            }
+            phases.push((p, until, sets));
+        }
+        for i in 0..self.instances.len() {
+            self.refresh(i)?;
+        }
+        let started = std::time::Instant::now();
+        let mut in_fmus = 0.0;
+        let mut summary = Summary {
+            simulated: 0.0,
+            wall: 0.0,
+            in_fmus: 0.0,
+            phases: Vec::new(),
+            outputs,
+        };
+        let stop_time = self.scenario.simulation.stop_time;
+        let mut step: u64 = 0;
+        let mut phase = 0usize;
+        let mut phase_start = 0.0;
+        let result = (|| -> Result<()> {
+            if let Some((p, _, sets)) = phases.first() {
+                self.apply(sets)?;
+                summary.phases.push((p.name.clone(), 0.0));
+            }
+            self.record(&mut recorders, 0, 0.0)?;
+            loop {
+                let t = step as f64 * h;
+                if let Some((p, until, _)) = phases.get(phase) {
+                    let elapsed = t - phase_start;
+                    let done = match (p.duration, until) {
+                        (_, Some((c, v))) => {
+                            if let Some(limit) = p.timeout {
+                                if elapsed > limit {
+                                    return Err(scenario_err(
+                                        sp,
+                                        format!(
+                                            "phase '{}': '{}' not reached within {limit} s",
+                                            p.name,
+                                            p.until.clone().unwrap_or_default()
+                                        ),
+                                    ));
+                                }
+                            }
+                            c.holds(self.value(*v))
+                        }
+                        (Some(d), None) => elapsed >= d - 0.5 * h,
+                        (None, None) => unreachable!("checked when loading"),
+                    };
+                    if done {
+                        phase += 1;
+                        phase_start = t;
+                        match phases.get(phase) {
+                            Some((p, _, sets)) => {
+                                let sets = sets.clone();
+                                self.apply(&sets)?;
+                                summary.phases.push((p.name.clone(), t));
+                            }
+                            None => break,
+                        }
+                    }
+                }
+                if t >= stop_time - 0.5 * h {
+                    break;
+                }
+                if stop.load(Ordering::Relaxed) {
+                    return Err(Error::Io(format!("interrupted at t = {t:.4} s")));
+                }
+                let t0 = std::time::Instant::now();
+                self.step(t, h)?;
+                in_fmus += t0.elapsed().as_secs_f64();
+                step += 1;
+                summary.simulated = step as f64 * h;
+                self.record(&mut recorders, step, step as f64 * h)?;
+            }
+            Ok(())
+        })();
+        for r in &mut recorders {
+            let _ = r.file.flush();
+        }
+        summary.wall = started.elapsed().as_secs_f64();
+        summary.in_fmus = in_fmus;
+        result?;
+        for inst in &mut self.instances {
+            inst.terminate()?;
+        }
+        Ok(summary)
+    }
+
+    fn record(&mut self, recorders: &mut [Recorder], step: u64, t: f64) -> Result<()> {
+        for r in recorders.iter_mut().filter(|r| step % r.every == 0) {
+            for (inst, vrs) in &r.fetch {
+                self.fetch(*inst, vrs.clone())?;
+            }
+            let mut line = format!("{t}");
+            for &v in &r.vars {
+                line.push(',');
+                line.push_str(&format!("{}", self.value(v)));
+            }
+            writeln!(r.file, "{line}").map_err(|e| Error::Io(e.to_string()))?;
+        }
+        Ok(())
+    }
+
+    fn apply(&mut self, sets: &[(Var, f64)]) -> Result<()> {
+        for &(v, x) in sets {
+            self.instances[v.inst].set_real(&[v.vr], &[x])?;
+        }
+        Ok(())
+    }
+
+    /// One communication step from t.
+    fn step(&mut self, t: f64, h: f64) -> Result<()> {
+        match self.scenario.simulation.algorithm {
+            Algorithm::GaussSeidel => {
+                for k in 0..self.order.len() {
+                    let i = self.order[k];
+                    self.set_inputs(i)?;
+                    self.instances[i].do_step(t, h)?;
+                    self.refresh(i)?;
+                }
+            }
+            Algorithm::Jacobi => {
+                for i in 0..self.instances.len() {
+                    self.set_inputs(i)?;
+                }
+                for inst in &mut self.instances {
+                    inst.do_step(t, h)?;
+                }
+                for i in 0..self.instances.len() {
+                    self.refresh(i)?;
+                }
+            }
+        }
+        Ok(())
+    }
+}

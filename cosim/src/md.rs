@@ -1,0 +1,146 @@
+//! The parts of an FMI 2.0 modelDescription.xml a co-simulation master needs, read with
+//! quick-xml.
+
+use quick_xml::Reader;
+use quick_xml::events::{BytesStart, Event};
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    Real,
+    Integer,
+    Boolean,
+    String,
+    Enumeration,
+}
+
+#[derive(Debug, Clone)]
+pub struct ScalarVariable {
+    pub name: String,
+    pub value_reference: u32,
+    pub kind: Kind,
+    pub causality: String,
+    pub variability: String,
+    pub start: Option<String>,
+    pub unit: Option<String>,
+    pub description: String,
+}
+
+#[derive(Debug, Clone)]
+pub struct ModelDescription {
+    pub fmi_version: String,
+    pub model_name: String,
+    pub guid: String,
+    pub description: String,
+    /// `modelIdentifier` of the CoSimulation element, if the FMU supports co-simulation.
+    pub cs_model_identifier: Option<String>,
+    pub can_handle_variable_step: bool,
+    pub default_step: Option<f64>,
+    pub variables: Vec<ScalarVariable>,
+}
+
+impl ModelDescription {
+    pub fn variable(&self, name: &str) -> Option<&ScalarVariable> {
+        self.variables.iter().find(|v| v.name == name)
+    }
+}
+
+fn attr(e: &BytesStart, key: &str) -> Result<Option<String>, String> {
+    for a in e.attributes() {
+        let a = a.map_err(|e| e.to_string())?;
+        if a.key.as_ref() == key.as_bytes() {
+            return a
+                .unescape_value()
+                .map(|v| Some(v.into_owned()))
+                .map_err(|e| e.to_string());
+        }
+    }
+    Ok(None)
+}
+
+/// Parses the XML text.
+pub fn parse(xml: &str) -> Result<ModelDescription, String> {
+    let mut r = Reader::from_str(xml);
+    let mut md: Option<ModelDescription> = None;
+    let mut current: Option<ScalarVariable> = None;
+    loop {
+        let ev = r
+            .read_event()
+            .map_err(|e| format!("XML error at byte {}: {e}", r.buffer_position()))?;
+        let (e, empty) = match &ev {
+            Event::Start(e) => (e, false),
+            Event::Empty(e) => (e, true),
+            Event::End(e) if e.name().as_ref() == b"ScalarVariable" => {
+                if let (Some(m), Some(v)) = (md.as_mut(), current.take()) {
+                    m.variables.push(v);
+                }
+                continue;
+            }
+            Event::Eof => break,
+            _ => continue,
+        };
+        match e.name().as_ref() {
+            b"fmiModelDescription" => {
+                md = Some(ModelDescription {
+                    fmi_version: attr(e, "fmiVersion")?.unwrap_or_default(),
+                    model_name: attr(e, "modelName")?.unwrap_or_default(),
+                    guid: attr(e, "guid")?.ok_or("fmiModelDescription has no guid")?,
+                    description: attr(e, "description")?.unwrap_or_default(),
+                    cs_model_identifier: None,
+                    can_handle_variable_step: false,
+                    default_step: None,
+                    variables: Vec::new(),
+                })
+            }
+            b"CoSimulation" => {
+                let m = md
+                    .as_mut()
+                    .ok_or("CoSimulation outside fmiModelDescription")?;
+                m.cs_model_identifier = attr(e, "modelIdentifier")?;
+                m.can_handle_variable_step =
+                    attr(e, "canHandleVariableCommunicationStepSize")?.as_deref() == Some("true");
+            }
+            b"DefaultExperiment" => {
+                let m = md
+                    .as_mut()
+                    .ok_or("DefaultExperiment outside fmiModelDescription")?;
+                m.default_step = attr(e, "stepSize")?.and_then(|s| s.parse().ok());
+            }
+            b"ScalarVariable" => {
+                let name = attr(e, "name")?.ok_or("ScalarVariable without name")?;
+                let vr = attr(e, "valueReference")?
+                    .ok_or_else(|| format!("variable '{name}' has no valueReference"))?;
+                let sv = ScalarVariable {
+                    value_reference: vr
+                        .parse()
+                        .map_err(|_| format!("variable '{name}': bad valueReference '{vr}'"))?,
+                    name,
+                    kind: Kind::Real,
+                    causality: attr(e, "causality")?.unwrap_or_else(|| "local".into()),
+                    variability: attr(e, "variability")?.unwrap_or_else(|| "continuous".into()),
+                    start: None,
+                    unit: None,
+                    description: attr(e, "description")?.unwrap_or_default(),
+                };
+                if empty {
+                    return Err(format!("variable '{}' has no type element", sv.name));
+                }
+                current = Some(sv);
+            }
+            tag @ (b"Real" | b"Integer" | b"Boolean" | b"String" | b"Enumeration") => {
+                if let Some(v) = current.as_mut() {
+                    v.kind = match tag {
+                        b"Real" => Kind::Real,
+                        b"Integer" => Kind::Integer,
+                        b"Boolean" => Kind::Boolean,
+                        b"String" => Kind::String,
+                        _ => Kind::Enumeration,
+                    };
+                    v.start = attr(e, "start")?;
+                    v.unit = attr(e, "unit")?;
+                }
+            }
+            _ => {}
+        }
+    }
+    md.ok_or_else(|| "no fmiModelDescription element".into())
+}

@@ -1,0 +1,241 @@
+//! The master on the project's FMUs (built by `scripts/build-fmus`, which `scripts/test`
+//! runs before; the tests build them if missing): import, bad input named by its culprit,
+//! a short coupled run against Newton's law, Gauss–Seidel against Jacobi.
+
+use cosim::fmu::Fmu;
+use cosim::master::System;
+use cosim::scenario::Scenario;
+use std::path::{Path, PathBuf};
+use std::sync::Once;
+use std::sync::atomic::AtomicBool;
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+fn fmus() -> (PathBuf, PathBuf) {
+    static BUILD: Once = Once::new();
+    let dir = root().join("target/fmu");
+    BUILD.call_once(|| {
+        if !dir.join("MotorCar.fmu").exists() || !dir.join("TractionMotor.fmu").exists() {
+            let ok = std::process::Command::new(root().join("scripts/build-fmus"))
+                .status()
+                .map(|s| s.success())
+                .unwrap_or(false);
+            assert!(ok, "scripts/build-fmus failed");
+        }
+    });
+    (dir.join("TractionMotor.fmu"), dir.join("MotorCar.fmu"))
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("cosim-test-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// The paper-cycle system with the given simulation and phase sections.
+fn scenario(dir: &Path, body: &str, connections: &str) -> PathBuf {
+    let (motor, car) = fmus();
+    let mut s = format!(
+        "connections = [{connections}]\n\n[fmus]\nmotor = \"{}\"\ncar = \"{}\"\n",
+        motor.display(),
+        car.display()
+    );
+    for k in 1..=4 {
+        s += &format!("[[instances]]\nname = \"motor{k}\"\nfmu = \"motor\"\n");
+    }
+    s += "[[instances]]\nname = \"car\"\nfmu = \"car\"\n";
+    s += body;
+    let p = dir.join("s.toml");
+    std::fs::write(&p, s).unwrap();
+    p
+}
+
+fn coupling() -> String {
+    (1..=4)
+        .map(|k| format!("\"motor{k}.T_e -> car.T_m{k}\", \"car.omega_m{k} -> motor{k}.omega_m\""))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+fn run(path: &Path, out: &Path) -> Result<cosim::master::Summary, String> {
+    let s = Scenario::load(path).map_err(|e| e.to_string())?;
+    let mut sys = System::build(s, path).map_err(|e| e.to_string())?;
+    sys.run("test", out, &AtomicBool::new(false))
+        .map_err(|e| e.to_string())
+}
+
+fn csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    let head = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(|s| s.trim_matches('"').to_string())
+        .collect();
+    (
+        head,
+        lines
+            .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+            .collect(),
+    )
+}
+
+#[test]
+fn imports_our_fmus_like_any_tool() {
+    let (motor, car) = fmus();
+    let m = Fmu::load(&motor).unwrap();
+    assert_eq!(m.md().cs_model_identifier.as_deref(), Some("TractionMotor"));
+    assert!(m.md().variable("T_e").is_some() && m.md().variable("omega_m").is_some());
+    let c = Fmu::load(&car).unwrap();
+    assert_eq!(
+        c.md()
+            .variables
+            .iter()
+            .filter(|v| v.causality == "input")
+            .count(),
+        4
+    );
+}
+
+#[test]
+fn bad_input_names_the_culprit() {
+    let dir = tmp("bad");
+    let missing = Fmu::load(Path::new("/nonexistent/X.fmu"))
+        .err()
+        .unwrap()
+        .to_string();
+    assert!(
+        missing.contains("/nonexistent/X.fmu") && missing.contains("no such file"),
+        "{missing}"
+    );
+    let not_zip = dir.join("bad.fmu");
+    std::fs::write(&not_zip, "not a zip").unwrap();
+    assert!(
+        Fmu::load(&not_zip)
+            .err()
+            .unwrap()
+            .to_string()
+            .contains("not a zip archive")
+    );
+    let sim = "[simulation]\nstep = 1e-4\nstop_time = 0.01\n";
+    for (conn, needle) in [
+        ("\"motor1.T_e -> car.T_m9\"", "has no variable 'T_m9'"),
+        ("\"motor7.T_e -> car.T_m1\"", "unknown instance 'motor7'"),
+        (
+            "\"car.T_m1 -> motor1.omega_m\"",
+            "'car.T_m1' has causality input, expected output",
+        ),
+        (
+            "\"motor1.T_e -> car.v\"",
+            "'car.v' has causality output, expected input",
+        ),
+        ("\"motor1.vector -> car.T_m1\"", "only Real variables"),
+        ("\"motor1.T_e car.T_m1\"", "needs 'a.x -> b.y'"),
+    ] {
+        let p = scenario(&dir, sim, conn);
+        let e = run(&p, &dir).err().unwrap();
+        assert!(e.contains(needle), "{e} lacks {needle}");
+    }
+    let p = scenario(&dir, "[simulation]\nstep = -1\nstop_time = 1\n", "");
+    assert!(
+        run(&p, &dir)
+            .err()
+            .unwrap()
+            .contains("simulation.step = -1 must be > 0")
+    );
+    std::fs::write(dir.join("s.toml"), "[fmus\n").unwrap();
+    assert!(
+        run(&dir.join("s.toml"), &dir)
+            .err()
+            .unwrap()
+            .contains("TOML parse error")
+    );
+    // A parameter the FMU refuses: the FMU's own message reaches the user.
+    let body = "[simulation]\nstep = 1e-4\nstop_time = 0.01\n";
+    let p = scenario(&dir, body, "");
+    let text = std::fs::read_to_string(&p).unwrap().replace(
+        "name = \"car\"\nfmu = \"car\"\n",
+        "name = \"car\"\nfmu = \"car\"\nparameters = { m_c = -1.0 }\n",
+    );
+    std::fs::write(&p, text).unwrap();
+    let e = run(&p, &dir).err().unwrap();
+    assert!(
+        e.contains("car: fmi2ExitInitializationMode returned fmi2Error")
+            && e.contains("'m_c' = -1"),
+        "{e}"
+    );
+}
+
+#[test]
+fn a_failing_phase_keeps_what_was_recorded() {
+    let dir = tmp("timeout");
+    let body = "[simulation]\nstep = 1e-4\nstop_time = 1.0\n[[phases]]\nname = \"never\"\nuntil = \"car.v >= 100\"\ntimeout = 0.05\n[[record]]\nfile = \"r.csv\"\ninterval = 1e-3\nvariables = [\"car.v\"]\n";
+    let p = scenario(&dir, body, &coupling());
+    let e = run(&p, &dir).err().unwrap();
+    assert!(
+        e.contains("phase 'never': 'car.v >= 100' not reached within 0.05 s"),
+        "{e}"
+    );
+    let (_, rows) = csv(&dir.join("r.csv"));
+    assert!(rows.len() >= 50, "{} rows kept", rows.len());
+}
+
+#[test]
+fn short_traction_run_follows_newton_and_shares_the_load() {
+    let dir = tmp("traction");
+    let set: String = (1..=4)
+        .map(|k| format!("\"motor{k}.omega_ref\" = 153.0\n"))
+        .collect();
+    let body = format!(
+        "[simulation]\nstep = 1e-4\nstop_time = 2.0\n[[phases]]\nname = \"traction\"\nduration = 2.0\n[phases.set]\n{set}\
+         [[record]]\nfile = \"r.csv\"\ninterval = 1e-3\nvariables = [\"car.v\", \"motor1.T_e_avg\", \"motor2.T_e_avg\", \"motor3.T_e_avg\", \"motor4.T_e_avg\", \"car.F_res\"]\n"
+    );
+    let p = scenario(&dir, &body, &coupling());
+    run(&p, &dir).unwrap();
+    let (head, rows) = csv(&dir.join("r.csv"));
+    assert_eq!(head[0], "time");
+    let window: Vec<&Vec<f64>> = rows.iter().filter(|r| r[0] > 0.5).collect();
+    let mean = |k: usize| window.iter().map(|r| r[k]).sum::<f64>() / window.len() as f64;
+    let torques: Vec<f64> = (2..=5).map(mean).collect();
+    for t in &torques {
+        assert!(
+            (t - torques[0]).abs() < 0.02 * torques[0],
+            "motors share the load: {torques:?}"
+        );
+    }
+    // Newton with the rotating inertia, from the car's parameters (vehicle-model.md §11).
+    let (i, r0) = (69.0 / 29.0, 0.43);
+    let force: f64 = torques.iter().map(|t| t * i / r0).sum();
+    let m_rot = 4.0 * (150.0 + 3.0 + i * i * (0.15 + 2.5)) / (r0 * r0);
+    let expected = (force - mean(6)) / (55_940.0 + m_rot);
+    let (first, last) = (window[0], window[window.len() - 1]);
+    let a = (last[1] - first[1]) / (last[0] - first[0]);
+    assert!(
+        (a - expected).abs() < 0.01 * expected,
+        "a = {a}, expected {expected}"
+    );
+    assert!(rows.iter().all(|r| r.iter().all(|x| x.is_finite())));
+}
+
+#[test]
+fn gauss_seidel_and_jacobi_agree_to_the_coupling_delay() {
+    let dir = tmp("algorithms");
+    let mut v = Vec::new();
+    for alg in ["gauss-seidel", "jacobi"] {
+        let set: String = (1..=4)
+            .map(|k| format!("\"motor{k}.omega_ref\" = 153.0\n"))
+            .collect();
+        let body = format!(
+            "[simulation]\nstep = 1e-4\nalgorithm = \"{alg}\"\nstop_time = 0.5\n[[phases]]\nname = \"t\"\nduration = 0.5\n[phases.set]\n{set}\
+             [[record]]\nfile = \"{alg}.csv\"\ninterval = 0.5\nvariables = [\"car.v\"]\n"
+        );
+        let p = scenario(&dir, &body, &coupling());
+        run(&p, &dir).unwrap();
+        let (_, rows) = csv(&dir.join(format!("{alg}.csv")));
+        v.push(rows.last().unwrap()[1]);
+    }
+    assert!((v[0] - v[1]).abs() < 1e-3 * v[0], "{v:?}");
+}
