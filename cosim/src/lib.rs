@@ -5,9 +5,11 @@
 //! reads the TOML scenario; [`master`] couples the instances (Gauss–Seidel or Jacobi),
 //! runs the phases and streams results to fmpy-readable CSV files.
 
+pub mod analysis;
 pub mod error;
 pub mod fmu;
 pub mod instance;
 pub mod master;
 pub mod md;
+pub mod report;
 pub mod scenario;

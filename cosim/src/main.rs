@@ -1,4 +1,4 @@
-//! `cosim info FMU` and `cosim simulate SCENARIO --output-dir DIR`.
+//! `cosim info FMU`, `cosim simulate SCENARIO --output-dir DIR` and `cosim report DIR`.
 
 use cosim::error::Error;
 use cosim::fmu::Fmu;
@@ -60,9 +60,38 @@ fn simulate(scenario: &Path, out: &Path) -> Result<(), Error> {
         sum.simulated / sum.wall,
         100.0 * (1.0 - sum.in_fmus / sum.wall)
     );
+    let io = |e: std::io::Error| Error::Io(format!("cannot write to {}: {e}", out.display()));
+    let phases: String = sum
+        .phases
+        .iter()
+        .map(|(n, t)| format!("\"{n}\",{t}\n"))
+        .collect();
+    std::fs::write(
+        out.join("phases.csv"),
+        format!("\"phase\",\"start\"\n{phases}"),
+    )
+    .map_err(io)?;
+    std::fs::write(
+        out.join("run.csv"),
+        format!(
+            "\"simulated\",\"wall\",\"in_fmus\"\n{},{},{}\n",
+            sum.simulated, sum.wall, sum.in_fmus
+        ),
+    )
+    .map_err(io)?;
     for p in &sum.outputs {
         println!("wrote {}", p.display());
     }
+    Ok(())
+}
+
+fn report(dir: &Path) -> Result<(), Error> {
+    let md = cosim::report::paper_cycle(dir)?;
+    let path = dir.join("report.md");
+    std::fs::write(&path, &md)
+        .map_err(|e| Error::Io(format!("cannot write {}: {e}", path.display())))?;
+    print!("{md}");
+    println!("wrote {}", path.display());
     Ok(())
 }
 
@@ -73,8 +102,11 @@ fn main() -> ExitCode {
         Some("simulate") if args.len() == 4 && args[2] == "--output-dir" => {
             simulate(Path::new(&args[1]), &PathBuf::from(&args[3]))
         }
+        Some("report") if args.len() == 2 => report(Path::new(&args[1])),
         _ => {
-            eprintln!("usage: cosim info FMU\n       cosim simulate SCENARIO --output-dir DIR");
+            eprintln!(
+                "usage: cosim info FMU\n       cosim simulate SCENARIO --output-dir DIR\n       cosim report DIR   (the paper cycle's report.md from its recording)"
+            );
             return ExitCode::from(2);
         }
     };
