@@ -11,5 +11,6 @@ pub mod fmu;
 pub mod instance;
 pub mod master;
 pub mod md;
+pub mod plots;
 pub mod report;
 pub mod scenario;

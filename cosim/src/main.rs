@@ -86,6 +86,9 @@ fn simulate(scenario: &Path, out: &Path) -> Result<(), Error> {
 }
 
 fn report(dir: &Path) -> Result<(), Error> {
+    for p in cosim::plots::paper_cycle(dir)? {
+        println!("wrote {}", p.display());
+    }
     let md = cosim::report::paper_cycle(dir)?;
     let path = dir.join("report.md");
     std::fs::write(&path, &md)
@@ -105,7 +108,7 @@ fn main() -> ExitCode {
         Some("report") if args.len() == 2 => report(Path::new(&args[1])),
         _ => {
             eprintln!(
-                "usage: cosim info FMU\n       cosim simulate SCENARIO --output-dir DIR\n       cosim report DIR   (the paper cycle's report.md from its recording)"
+                "usage: cosim info FMU\n       cosim simulate SCENARIO --output-dir DIR\n       cosim report DIR   (the paper cycle's figures and report.md from its recording)"
             );
             return ExitCode::from(2);
         }

@@ -1,0 +1,541 @@
+//! The paper's Figures 8–17 from the paper-cycle recording, drawn with plotters into PNG
+//! files. Labels use a font embedded from a crate, so they render on a machine without
+//! system fonts. Long signals are drawn as min/max envelopes per pixel column.
+
+use crate::analysis::{rms, window};
+use crate::error::{Error, Result};
+use crate::report::Table;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use rustfft::FftPlanner;
+use rustfft::num_complex::Complex;
+use std::path::{Path, PathBuf};
+use std::sync::Once;
+
+const FONT: &str = "sans-serif";
+const PHASES: [RGBColor; 3] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+];
+
+fn font() {
+    static ONCE: Once = Once::new();
+    ONCE.call_once(|| {
+        let _ = plotters::style::register_font(
+            FONT,
+            FontStyle::Normal,
+            epaint_default_fonts::UBUNTU_LIGHT,
+        );
+    });
+}
+
+fn perr<E: std::fmt::Display>(e: E) -> Error {
+    Error::Io(format!("plot: {e}"))
+}
+
+/// A time series and its label for one panel.
+pub struct Series<'a> {
+    pub t: &'a [f64],
+    pub y: &'a [f64],
+    pub label: &'a str,
+    pub color: RGBColor,
+}
+
+/// Min/max envelope of `y` over `t` in [t0, t1] on `bins` columns.
+fn envelope(t: &[f64], y: &[f64], t0: f64, t1: f64, bins: usize) -> Vec<(f64, f64, f64)> {
+    let r = window(t, t0, t1);
+    let (t, y) = (&t[r.clone()], &y[r]);
+    if t.len() <= 2 * bins {
+        return t.iter().zip(y).map(|(&a, &b)| (a, b, b)).collect();
+    }
+    let per = t.len() as f64 / bins as f64;
+    (0..bins)
+        .filter_map(|b| {
+            let (a, z) = (
+                (b as f64 * per) as usize,
+                (((b + 1) as f64 * per) as usize).min(t.len()),
+            );
+            let s = &y[a..z];
+            (!s.is_empty()).then(|| {
+                (
+                    t[a],
+                    s.iter().cloned().fold(f64::MAX, f64::min),
+                    s.iter().cloned().fold(f64::MIN, f64::max),
+                )
+            })
+        })
+        .collect()
+}
+
+/// One panel of time series on `area`.
+pub fn panel(
+    area: &DrawingArea<BitMapBackend, Shift>,
+    title: &str,
+    y_label: &str,
+    range: (f64, f64),
+    series: &[Series],
+) -> Result<()> {
+    font();
+    let (t0, t1) = range;
+    let mut lo = f64::MAX;
+    let mut hi = f64::MIN;
+    let envs: Vec<Vec<(f64, f64, f64)>> = series
+        .iter()
+        .map(|s| envelope(s.t, s.y, t0, t1, 1200))
+        .collect();
+    for e in &envs {
+        for &(_, a, b) in e {
+            lo = lo.min(a);
+            hi = hi.max(b);
+        }
+    }
+    if lo.is_nan() || hi.is_nan() || lo >= hi {
+        (lo, hi) = (lo - 1.0, hi + 1.0);
+    }
+    let pad = 0.05 * (hi - lo);
+    let mut c = ChartBuilder::on(area)
+        .caption(title, (FONT, 18))
+        .margin(8)
+        .x_label_area_size(32)
+        .y_label_area_size(60)
+        .build_cartesian_2d(t0..t1, (lo - pad)..(hi + pad))
+        .map_err(perr)?;
+    c.configure_mesh()
+        .x_desc("time [s]")
+        .y_desc(y_label)
+        .label_style((FONT, 13))
+        .draw()
+        .map_err(perr)?;
+    for (s, e) in series.iter().zip(&envs) {
+        let color = s.color;
+        if e.iter().all(|(_, a, b)| a == b) {
+            c.draw_series(LineSeries::new(
+                e.iter().map(|&(t, y, _)| (t, y)),
+                color.stroke_width(1),
+            ))
+            .map_err(perr)?
+            .label(s.label)
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], color));
+        } else {
+            c.draw_series(
+                e.iter()
+                    .map(|&(t, a, b)| PathElement::new(vec![(t, a), (t, b)], color.mix(0.8))),
+            )
+            .map_err(perr)?
+            .label(s.label)
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], color));
+        }
+    }
+    c.configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .label_font((FONT, 13))
+        .draw()
+        .map_err(perr)?;
+    Ok(())
+}
+
+/// A figure of `panels` rows written to `path`.
+pub fn figure(
+    path: &Path,
+    rows: usize,
+    cols: usize,
+    draw: impl FnOnce(&[DrawingArea<BitMapBackend, Shift>]) -> Result<()>,
+) -> Result<()> {
+    let root = BitMapBackend::new(
+        path,
+        (1100 * cols as u32 / cols.max(1) as u32, 330 * rows as u32),
+    )
+    .into_drawing_area();
+    root.fill(&WHITE).map_err(perr)?;
+    let areas = root.split_evenly((rows, cols));
+    draw(&areas)?;
+    root.present().map_err(perr)?;
+    Ok(())
+}
+
+/// Short-time Fourier transform magnitudes: Hann window of `n` samples, hop `hop`;
+/// returns frame centre times and, per frame, amplitudes up to `f_max`.
+pub fn stft(
+    t: &[f64],
+    x: &[f64],
+    n: usize,
+    hop: usize,
+    dt: f64,
+    f_max: f64,
+) -> (Vec<f64>, Vec<Vec<f64>>) {
+    let mut planner = FftPlanner::new();
+    let fft = planner.plan_fft_forward(n);
+    let bins = ((f_max * n as f64 * dt) as usize).min(n / 2);
+    let win: Vec<f64> = (0..n)
+        .map(|k| 0.5 - 0.5 * (2.0 * std::f64::consts::PI * k as f64 / (n - 1) as f64).cos())
+        .collect();
+    let norm = 2.0 / win.iter().sum::<f64>();
+    let (mut times, mut frames) = (Vec::new(), Vec::new());
+    let mut start = 0;
+    let mut buf = vec![Complex::new(0.0, 0.0); n];
+    while start + n <= x.len() {
+        let m = x[start..start + n].iter().sum::<f64>() / n as f64;
+        for k in 0..n {
+            buf[k] = Complex::new((x[start + k] - m) * win[k], 0.0);
+        }
+        fft.process(&mut buf);
+        frames.push(buf[..bins].iter().map(|c| c.norm() * norm).collect());
+        times.push(t[start + n / 2]);
+        start += hop;
+    }
+    (times, frames)
+}
+
+/// A spectrogram (log amplitude) with marker lines `(label, times, frequencies)`.
+fn spectrogram(
+    path: &Path,
+    title: &str,
+    times: &[f64],
+    frames: &[Vec<f64>],
+    df: f64,
+    lines: &[(&str, &[f64], Vec<f64>, RGBColor)],
+) -> Result<()> {
+    font();
+    let root = BitMapBackend::new(path, (1100, 600)).into_drawing_area();
+    root.fill(&WHITE).map_err(perr)?;
+    let (t0, t1) = (times[0], *times.last().unwrap_or(&times[0]));
+    let f_max = df * frames[0].len() as f64;
+    let mut c = ChartBuilder::on(&root)
+        .caption(title, (FONT, 18))
+        .margin(8)
+        .x_label_area_size(32)
+        .y_label_area_size(60)
+        .build_cartesian_2d(t0..t1, 0.0..f_max)
+        .map_err(perr)?;
+    c.configure_mesh()
+        .x_desc("time [s]")
+        .y_desc("frequency [Hz]")
+        .label_style((FONT, 13))
+        .disable_mesh()
+        .draw()
+        .map_err(perr)?;
+    let max = frames.iter().flatten().cloned().fold(1e-12, f64::max);
+    let dt = if times.len() > 1 {
+        times[1] - times[0]
+    } else {
+        1.0
+    };
+    for (k, f) in frames.iter().enumerate() {
+        let t = times[k];
+        c.draw_series(f.iter().enumerate().map(|(b, &a)| {
+            let level = ((a / max).max(1e-4).log10() / 4.0 + 1.0).clamp(0.0, 1.0);
+            let color = HSLColor(0.7 - 0.7 * level, 0.9, 0.15 + 0.5 * level);
+            Rectangle::new(
+                [
+                    (t - dt / 2.0, b as f64 * df),
+                    (t + dt / 2.0, (b + 1) as f64 * df),
+                ],
+                color.filled(),
+            )
+        }))
+        .map_err(perr)?;
+    }
+    for (label, ts, fs, color) in lines {
+        let color = *color;
+        c.draw_series(LineSeries::new(
+            ts.iter()
+                .zip(fs)
+                .filter(|(_, f)| **f < f_max)
+                .map(|(&t, &f)| (t, f)),
+            color.stroke_width(2),
+        ))
+        .map_err(perr)?
+        .label(*label)
+        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], color));
+    }
+    c.configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font((FONT, 13))
+        .draw()
+        .map_err(perr)?;
+    root.present().map_err(perr)?;
+    Ok(())
+}
+
+/// Windowed RMS of each sample block of `w` seconds.
+fn windowed_rms(t: &[f64], x: &[f64], w: f64) -> (Vec<f64>, Vec<f64>) {
+    let n = ((w / (t[1] - t[0])).round() as usize).max(1);
+    x.chunks(n)
+        .zip(t.chunks(n))
+        .map(|(c, tc)| (tc[tc.len() / 2], rms(c)))
+        .unzip()
+}
+
+/// All figures; returns the files written.
+pub fn paper_cycle(dir: &Path) -> Result<Vec<PathBuf>> {
+    let cyc = Table::read(&dir.join("cycle.csv"))?;
+    let cur = Table::read(&dir.join("currents.csv"))?;
+    let text = std::fs::read_to_string(dir.join("phases.csv"))
+        .map_err(|e| Error::Io(format!("phases.csv: {e}")))?;
+    let st: Vec<f64> = text
+        .lines()
+        .skip(1)
+        .filter_map(|l| l.rsplit(',').next()?.parse().ok())
+        .collect();
+    if st.len() != 4 {
+        return Err(Error::Io(
+            "phases.csv must hold the four phases of the paper cycle".into(),
+        ));
+    }
+    let (t, tc) = (cyc.col("time")?, cur.col("time")?);
+    let end = *t.last().unwrap_or(&0.0);
+    let dt = tc[1] - tc[0];
+    let mut out = Vec::new();
+    let kmh: Vec<f64> = cyc.col("car.v")?.iter().map(|v| v * 3.6).collect();
+    let p = dir.join("fig08_torque_speed.png");
+    figure(&p, 2, 1, |a| {
+        panel(
+            &a[0],
+            "Fig. 8: motor torque",
+            "torque [N·m]",
+            (0.0, end),
+            &[
+                Series {
+                    t,
+                    y: cyc.col("motor1.T_e")?,
+                    label: "T_e motor 1",
+                    color: PHASES[0],
+                },
+                Series {
+                    t,
+                    y: cyc.col("motor1.T_ref")?,
+                    label: "T_ref",
+                    color: PHASES[1],
+                },
+            ],
+        )?;
+        panel(
+            &a[1],
+            "Fig. 8: vehicle speed",
+            "speed [km/h]",
+            (0.0, end),
+            &[Series {
+                t,
+                y: &kmh,
+                label: "car v",
+                color: PHASES[2],
+            }],
+        )
+    })?;
+    out.push(p);
+    for (who, fig, zoom_fig, rms_fig, spec) in [
+        ("s", "09", "10", "11", true),
+        ("r", "15", "16", "17", false),
+    ] {
+        let cols: Vec<&[f64]> = ["a", "b", "c"]
+            .iter()
+            .map(|ph| cur.col(&format!("motor1.i_{who}_{ph}")))
+            .collect::<Result<_>>()?;
+        let labels = ["phase a", "phase b", "phase c"];
+        let series = |i: usize| Series {
+            t: tc,
+            y: cols[i],
+            label: labels[i],
+            color: PHASES[i],
+        };
+        let name = if who == "s" { "stator" } else { "rotor" };
+        let p = dir.join(format!("fig{fig}_{name}_currents.png"));
+        figure(&p, 1, 1, |a| {
+            panel(
+                &a[0],
+                &format!(
+                    "Fig. {}: three-phase {name} currents",
+                    fig.trim_start_matches('0')
+                ),
+                "current [A]",
+                (0.0, end),
+                &[series(0), series(1), series(2)],
+            )
+        })?;
+        out.push(p);
+        let zooms = [
+            ("traction start", 0.0, 1.0),
+            ("100 km/h", st[1] + 10.0, st[1] + 10.2),
+            ("braking start", st[2], st[2] + 1.0),
+            ("40 km/h", st[3] + 10.0, st[3] + 10.3),
+        ];
+        let p = dir.join(format!("fig{zoom_fig}_{name}_zoom.png"));
+        figure(&p, 4, 1, |a| {
+            for (k, (what, z0, z1)) in zooms.iter().enumerate() {
+                panel(
+                    &a[k],
+                    &format!(
+                        "Fig. {}: {name} currents, {what}",
+                        zoom_fig.trim_start_matches('0')
+                    ),
+                    "current [A]",
+                    (*z0, *z1),
+                    &[series(0), series(1), series(2)],
+                )?;
+            }
+            Ok(())
+        })?;
+        out.push(p);
+        let rmss: Vec<(Vec<f64>, Vec<f64>)> =
+            cols.iter().map(|c| windowed_rms(tc, c, 0.5)).collect();
+        let p = dir.join(format!("fig{rms_fig}_{name}_rms.png"));
+        figure(&p, 1, 1, |a| {
+            let s: Vec<Series> = (0..3)
+                .map(|i| Series {
+                    t: &rmss[i].0,
+                    y: &rmss[i].1,
+                    label: labels[i],
+                    color: PHASES[i],
+                })
+                .collect();
+            panel(
+                &a[0],
+                &format!(
+                    "Fig. {}: RMS of the {name} currents (0.5 s windows)",
+                    rms_fig
+                ),
+                "RMS current [A]",
+                (0.0, end),
+                &s,
+            )
+        })?;
+        out.push(p);
+        if spec {
+            let omega = cyc.col("motor1.omega_rotor")?;
+            let f_s = cyc.col("motor1.f_s")?;
+            let n = (0.4 / dt) as usize;
+            let step = t.len() / 400;
+            // Marker lines from block means (f_s is a per-step average of the flux rotation,
+            // jittery where zero vectors stop the flux).
+            let ts: Vec<f64> = t.chunks(step.max(1)).map(|c| c[c.len() / 2]).collect();
+            let pick = |x: &[f64], k: f64| {
+                x.chunks(step.max(1))
+                    .map(|c| k * c.iter().sum::<f64>() / c.len() as f64)
+                    .collect::<Vec<f64>>()
+            };
+            let tau = std::f64::consts::TAU;
+            let f1 = pick(f_s, 1.0);
+            for (i, ph) in ["a", "b", "c"].iter().enumerate() {
+                let (times, frames) = stft(tc, cols[i], n, n / 2, dt, 800.0);
+                let p = dir.join(format!("fig{}_stator_{ph}_stft.png", 12 + i));
+                let lines = [
+                    ("supply f1", &ts[..], f1.clone(), RGBColor(255, 255, 255)),
+                    (
+                        "pinion rotation fr",
+                        &ts[..],
+                        pick(omega, 1.0 / tau),
+                        RGBColor(255, 0, 255),
+                    ),
+                    (
+                        "mesh fc = 29 fr",
+                        &ts[..],
+                        pick(omega, 29.0 / tau),
+                        RGBColor(255, 0, 0),
+                    ),
+                    ("5 f1", &ts[..], pick(f_s, 5.0), RGBColor(0, 255, 255)),
+                    ("7 f1", &ts[..], pick(f_s, 7.0), RGBColor(255, 255, 0)),
+                ];
+                spectrogram(
+                    &p,
+                    &format!(
+                        "Fig. {}: STFT of stator phase {ph} (0.4 s Hann windows)",
+                        12 + i
+                    ),
+                    &times,
+                    &frames,
+                    1.0 / (n as f64 * dt),
+                    &lines,
+                )?;
+                out.push(p);
+            }
+        }
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn renders_a_labelled_panel_to_png() {
+        let t: Vec<f64> = (0..5000).map(|k| k as f64 * 1e-3).collect();
+        let y: Vec<f64> = t
+            .iter()
+            .map(|s| (2.0 * std::f64::consts::PI * s).sin())
+            .collect();
+        // In memory: the axis-label band below the plot must hold glyph pixels.
+        let (w, h) = (600u32, 300u32);
+        let mut buf = vec![255u8; (w * h * 3) as usize];
+        {
+            let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
+            panel(
+                &root,
+                "test",
+                "y [1]",
+                (0.0, 5.0),
+                &[Series {
+                    t: &t,
+                    y: &y,
+                    label: "sine",
+                    color: PHASES[0],
+                }],
+            )
+            .unwrap();
+            root.present().unwrap();
+        }
+        let dark_in_rows = |r0: u32, r1: u32| {
+            (r0..r1)
+                .flat_map(|r| (0..w).map(move |c| (r, c)))
+                .filter(|(r, c)| buf[((r * w + c) * 3) as usize] < 100)
+                .count()
+        };
+        assert!(dark_in_rows(h - 20, h) > 50, "x-axis label text rendered");
+        assert!(dark_in_rows(0, 25) > 30, "caption rendered");
+        // To a file: a PNG.
+        let path = std::env::temp_dir().join(format!("cosim-plot-{}.png", std::process::id()));
+        figure(&path, 1, 1, |a| {
+            panel(
+                &a[0],
+                "test",
+                "y",
+                (0.0, 5.0),
+                &[Series {
+                    t: &t,
+                    y: &y,
+                    label: "sine",
+                    color: PHASES[0],
+                }],
+            )
+        })
+        .unwrap();
+        let bytes = std::fs::read(&path).unwrap();
+        assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
+        std::fs::remove_file(&path).ok();
+    }
+
+    #[test]
+    fn stft_finds_a_tone_in_its_bin() {
+        let dt = 2e-4;
+        let t: Vec<f64> = (0..20_000).map(|k| k as f64 * dt).collect();
+        let x: Vec<f64> = t
+            .iter()
+            .map(|s| 3.0 * (2.0 * std::f64::consts::PI * 100.0 * s).sin())
+            .collect();
+        let (times, frames) = stft(&t, &x, 2000, 1000, dt, 400.0);
+        assert_eq!(times.len(), 19);
+        let df = 1.0 / (2000.0 * dt);
+        let k = (0..frames[0].len())
+            .max_by(|&a, &b| frames[3][a].total_cmp(&frames[3][b]))
+            .unwrap();
+        assert!((k as f64 * df - 100.0).abs() < df, "peak bin {k}");
+        assert!(
+            (frames[3][k] - 3.0).abs() < 0.05,
+            "amplitude {}",
+            frames[3][k]
+        );
+    }
+}
