@@ -26,11 +26,6 @@ pub struct Var {
     pub vr: u32,
 }
 
-struct Connection {
-    from: Var,
-    to: Var,
-}
-
 struct Recorder {
     file: std::io::BufWriter<std::fs::File>,
     every: u64,
@@ -44,7 +39,8 @@ struct Recorder {
 pub struct Summary {
     pub simulated: f64,
     pub wall: f64,
-    /// Wall time spent inside the FMUs' doStep.
+    /// Wall time spent inside the FMUs' `fmi2DoStep` (everything else is the master's:
+    /// getters, setters, recording, phase logic).
     pub in_fmus: f64,
     /// Start time of each phase entered, with its name.
     pub phases: Vec<(String, f64)>,
@@ -55,11 +51,13 @@ pub struct System {
     pub scenario: Scenario,
     instances: Vec<Instance>,
     order: Vec<usize>,
-    connections: Vec<Connection>,
     /// Latest value of every real read, per instance, indexed by value reference.
     cache: Vec<Vec<f64>>,
     /// Per instance: the reals to read after each of its steps (coupling, conditions).
     reads: Vec<Vec<u32>>,
+    /// Per instance: its connected inputs and their sources.
+    inputs: Vec<(Vec<u32>, Vec<Var>)>,
+    scratch: Vec<f64>,
 }
 
 fn scenario_err(s: &str, message: String) -> Error {
@@ -95,7 +93,6 @@ impl System {
         }
         let mut sys = System {
             order: Vec::new(),
-            connections: Vec::new(),
             cache: instances
                 .iter()
                 .map(|i| {
@@ -111,6 +108,8 @@ impl System {
                 })
                 .collect(),
             reads: vec![Vec::new(); instances.len()],
+            inputs: vec![(Vec::new(), Vec::new()); instances.len()],
+            scratch: Vec::new(),
             instances,
             scenario,
         };
@@ -135,7 +134,14 @@ impl System {
                 .ok_or_else(|| scenario_err(&sp, format!("connection '{c}' needs 'a.x -> b.y'")))?;
             let from = sys.resolve(&sp, l, &["output"])?;
             let to = sys.resolve(&sp, r, &["input"])?;
-            sys.connections.push(Connection { from, to });
+            if sys.inputs[to.inst].0.contains(&to.vr) {
+                return Err(scenario_err(
+                    &sp,
+                    format!("input '{}' is connected twice", r.trim()),
+                ));
+            }
+            sys.inputs[to.inst].0.push(to.vr);
+            sys.inputs[to.inst].1.push(from);
             sys.read(from);
         }
         for i in 0..sys.instances.len() {
@@ -242,17 +248,19 @@ impl System {
     }
 
     fn refresh(&mut self, inst: usize) -> Result<()> {
-        let vrs = self.reads[inst].clone();
-        self.fetch(inst, vrs)
+        let vrs = std::mem::take(&mut self.reads[inst]);
+        let r = self.fetch(inst, &vrs);
+        self.reads[inst] = vrs;
+        r
     }
 
-    fn fetch(&mut self, inst: usize, vrs: Vec<u32>) -> Result<()> {
+    fn fetch(&mut self, inst: usize, vrs: &[u32]) -> Result<()> {
         if vrs.is_empty() {
             return Ok(());
         }
-        let mut out = vec![0.0; vrs.len()];
-        self.instances[inst].get_real(&vrs, &mut out)?;
-        for (vr, x) in vrs.into_iter().zip(out) {
+        self.scratch.resize(vrs.len(), 0.0);
+        self.instances[inst].get_real(vrs, &mut self.scratch)?;
+        for (&vr, &x) in vrs.iter().zip(&self.scratch) {
             self.cache[inst][vr as usize] = x;
         }
         Ok(())
@@ -263,16 +271,15 @@ impl System {
     }
 
     fn set_inputs(&mut self, inst: usize) -> Result<()> {
-        let (mut vrs, mut vals) = (Vec::new(), Vec::new());
-        for c in self.connections.iter().filter(|c| c.to.inst == inst) {
-            vrs.push(c.to.vr);
-            vals.push(self.value(c.from));
-        }
+        let (vrs, sources) = &self.inputs[inst];
         if vrs.is_empty() {
-            Ok(())
-        } else {
-            self.instances[inst].set_real(&vrs, &vals)
+            return Ok(());
         }
+        self.scratch.clear();
+        for &v in sources {
+            self.scratch.push(self.cache[v.inst][v.vr as usize]);
+        }
+        self.instances[inst].set_real(vrs, &self.scratch)
     }
 
     /// Runs the phases, recording to `out_dir`. `stop` is polled every step (Ctrl-C).
@@ -403,9 +410,7 @@ impl System {
                 if stop.load(Ordering::Relaxed) {
                     return Err(Error::Io(format!("interrupted at t = {t:.4} s")));
                 }
-                let t0 = std::time::Instant::now();
-                self.step(t, h)?;
-                in_fmus += t0.elapsed().as_secs_f64();
+                in_fmus += self.step(t, h)?;
                 step += 1;
                 summary.simulated = step as f64 * h;
                 self.record(&mut recorders, step, step as f64 * h)?;
@@ -425,16 +430,20 @@ impl System {
     }
 
     fn record(&mut self, recorders: &mut [Recorder], step: u64, t: f64) -> Result<()> {
+        let mut fmt = ryu::Buffer::new();
         for r in recorders.iter_mut().filter(|r| step % r.every == 0) {
             for (inst, vrs) in &r.fetch {
-                self.fetch(*inst, vrs.clone())?;
+                self.fetch(*inst, vrs)?;
             }
-            let mut line = format!("{t}");
+            let io = |e: std::io::Error| Error::Io(e.to_string());
+            r.file.write_all(fmt.format(t).as_bytes()).map_err(io)?;
             for &v in &r.vars {
-                line.push(',');
-                line.push_str(&format!("{}", self.value(v)));
+                r.file.write_all(b",").map_err(io)?;
+                r.file
+                    .write_all(fmt.format(self.value(v)).as_bytes())
+                    .map_err(io)?;
             }
-            writeln!(r.file, "{line}").map_err(|e| Error::Io(e.to_string()))?;
+            r.file.write_all(b"\n").map_err(io)?;
         }
         Ok(())
     }
@@ -446,14 +455,21 @@ impl System {
         Ok(())
     }
 
-    /// One communication step from t.
-    fn step(&mut self, t: f64, h: f64) -> Result<()> {
+    /// One communication step from t; returns the wall time spent inside `fmi2DoStep`.
+    fn step(&mut self, t: f64, h: f64) -> Result<f64> {
+        let mut in_do_step = 0.0;
+        let mut timed = |inst: &mut Instance| -> Result<()> {
+            let t0 = std::time::Instant::now();
+            let r = inst.do_step(t, h);
+            in_do_step += t0.elapsed().as_secs_f64();
+            r
+        };
         match self.scenario.simulation.algorithm {
             Algorithm::GaussSeidel => {
                 for k in 0..self.order.len() {
                     let i = self.order[k];
                     self.set_inputs(i)?;
-                    self.instances[i].do_step(t, h)?;
+                    timed(&mut self.instances[i])?;
                     self.refresh(i)?;
                 }
             }
@@ -462,13 +478,13 @@ impl System {
                     self.set_inputs(i)?;
                 }
                 for inst in &mut self.instances {
-                    inst.do_step(t, h)?;
+                    timed(inst)?;
                 }
                 for i in 0..self.instances.len() {
                     self.refresh(i)?;
                 }
             }
         }
-        Ok(())
+        Ok(in_do_step)
     }
 }
