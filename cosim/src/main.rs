@@ -85,6 +85,41 @@ fn simulate(scenario: &Path, out: &Path) -> Result<(), Error> {
     Ok(())
 }
 
+/// The scenario at communication steps h, h/2 and h/4: the final value of `variable` and the
+/// observed order of convergence p = log2(|x_h − x_h/2| / |x_h/2 − x_h/4|).
+fn convergence(scenario: &Path, out: &Path, variable: &str) -> Result<(), Error> {
+    let mut finals = Vec::new();
+    for k in 0..3 {
+        let mut s = Scenario::load(scenario)?;
+        s.simulation.step /= f64::from(1u32 << k);
+        let h = s.simulation.step;
+        s.record = vec![cosim::scenario::Record {
+            file: "convergence.csv".into(),
+            interval: h,
+            variables: vec![variable.to_string()],
+        }];
+        let dir = out.join(format!("h{k}"));
+        let mut sys = System::build(s, scenario)?;
+        sys.run(&scenario.display().to_string(), &dir, &STOP)?;
+        let text = std::fs::read_to_string(dir.join("convergence.csv"))
+            .map_err(|e| Error::Io(e.to_string()))?;
+        let last = text
+            .lines()
+            .last()
+            .and_then(|l| l.split(',').nth(1))
+            .and_then(|x| x.parse::<f64>().ok());
+        let x = last.ok_or_else(|| Error::Io("empty convergence recording".into()))?;
+        println!("h = {h:.3e} s: {variable} = {x:.12e}");
+        finals.push(x);
+    }
+    let (d1, d2) = ((finals[0] - finals[1]).abs(), (finals[1] - finals[2]).abs());
+    println!(
+        "|x(h) - x(h/2)| = {d1:.3e}, |x(h/2) - x(h/4)| = {d2:.3e}, observed order {:.2}",
+        (d1 / d2).log2()
+    );
+    Ok(())
+}
+
 fn report(dir: &Path) -> Result<(), Error> {
     for p in cosim::plots::paper_cycle(dir)? {
         println!("wrote {}", p.display());
@@ -106,6 +141,11 @@ fn main() -> ExitCode {
             simulate(Path::new(&args[1]), &PathBuf::from(&args[3]))
         }
         Some("report") if args.len() == 2 => report(Path::new(&args[1])),
+        Some("convergence")
+            if args.len() == 6 && args[2] == "--output-dir" && args[4] == "--variable" =>
+        {
+            convergence(Path::new(&args[1]), &PathBuf::from(&args[3]), &args[5])
+        }
         _ => {
             eprintln!(
                 "usage: cosim info FMU\n       cosim simulate SCENARIO --output-dir DIR\n       cosim report DIR   (the paper cycle's figures and report.md from its recording)"

@@ -360,6 +360,7 @@ impl System {
         };
         let stop_time = self.scenario.simulation.stop_time;
         let mut step: u64 = 0;
+        let mut progress = Progress::new();
         let mut phase = 0usize;
         let mut phase_start = 0.0;
         let result = (|| -> Result<()> {
@@ -412,11 +413,15 @@ impl System {
                 }
                 in_fmus += self.step(t, h)?;
                 step += 1;
+                if progress.due() {
+                    progress.show(step as f64 * h, stop_time, started.elapsed().as_secs_f64());
+                }
                 summary.simulated = step as f64 * h;
                 self.record(&mut recorders, step, step as f64 * h)?;
             }
             Ok(())
         })();
+        progress.finish();
         for r in &mut recorders {
             let _ = r.file.flush();
         }
@@ -486,5 +491,49 @@ impl System {
             }
         }
         Ok(in_do_step)
+    }
+}
+
+/// A progress line (simulated time, real-time factor, ETA) on a terminal, every half second;
+/// silent when standard error is not a terminal.
+struct Progress {
+    tty: bool,
+    last: std::time::Instant,
+    shown: bool,
+}
+
+impl Progress {
+    fn new() -> Progress {
+        // SAFETY: isatty on a file descriptor number has no preconditions.
+        let tty = unsafe { libc::isatty(2) } == 1;
+        Progress {
+            tty,
+            last: std::time::Instant::now(),
+            shown: false,
+        }
+    }
+
+    fn due(&mut self) -> bool {
+        self.tty && self.last.elapsed().as_secs_f64() > 0.5
+    }
+
+    fn show(&mut self, t: f64, stop: f64, wall: f64) {
+        self.last = std::time::Instant::now();
+        let rtf = t / wall.max(1e-9);
+        let eta = (stop - t).max(0.0) / rtf.max(1e-9);
+        let width = 30;
+        let done = ((t / stop).clamp(0.0, 1.0) * width as f64) as usize;
+        eprint!(
+            "\r[{}{}] t = {t:8.2} s  {rtf:6.1}x real time  ETA {eta:6.1} s (at most) ",
+            "#".repeat(done),
+            ".".repeat(width - done)
+        );
+        self.shown = true;
+    }
+
+    fn finish(&self) {
+        if self.shown {
+            eprintln!();
+        }
     }
 }
