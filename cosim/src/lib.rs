@@ -14,3 +14,4 @@ pub mod md;
 pub mod plots;
 pub mod report;
 pub mod scenario;
+pub mod ssp;

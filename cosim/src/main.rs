@@ -120,6 +120,17 @@ fn convergence(scenario: &Path, out: &Path, variable: &str) -> Result<(), Error>
     Ok(())
 }
 
+fn ssp(scenario: &Path, out: &Path) -> Result<(), Error> {
+    let s = Scenario::load(scenario)?;
+    let mut mds = std::collections::BTreeMap::new();
+    for (key, path) in &s.fmus {
+        mds.insert(key.clone(), cosim::fmu::unzip(path)?.md.clone());
+    }
+    cosim::ssp::write(&s, &mds, out)?;
+    println!("wrote {}", out.display());
+    Ok(())
+}
+
 fn report(dir: &Path) -> Result<(), Error> {
     for p in cosim::plots::paper_cycle(dir)? {
         println!("wrote {}", p.display());
@@ -141,6 +152,7 @@ fn main() -> ExitCode {
             simulate(Path::new(&args[1]), &PathBuf::from(&args[3]))
         }
         Some("report") if args.len() == 2 => report(Path::new(&args[1])),
+        Some("ssp") if args.len() == 3 => ssp(Path::new(&args[1]), Path::new(&args[2])),
         Some("convergence")
             if args.len() == 6 && args[2] == "--output-dir" && args[4] == "--variable" =>
         {
