@@ -350,6 +350,7 @@ impl System {
             self.refresh(i)?;
         }
         let started = std::time::Instant::now();
+        let ticks0 = ticks();
         let mut in_fmus = 0.0;
         let mut summary = Summary {
             simulated: 0.0,
@@ -426,7 +427,13 @@ impl System {
             let _ = r.file.flush();
         }
         summary.wall = started.elapsed().as_secs_f64();
-        summary.in_fmus = in_fmus;
+        // Ticks to seconds by the run's own ratio.
+        let total = (ticks() - ticks0) as f64;
+        summary.in_fmus = if total > 0.0 {
+            summary.wall * in_fmus / total
+        } else {
+            0.0
+        };
         result?;
         for inst in &mut self.instances {
             inst.terminate()?;
@@ -460,13 +467,13 @@ impl System {
         Ok(())
     }
 
-    /// One communication step from t; returns the wall time spent inside `fmi2DoStep`.
+    /// One communication step from t; returns the [`ticks`] spent inside `fmi2DoStep`.
     fn step(&mut self, t: f64, h: f64) -> Result<f64> {
         let mut in_do_step = 0.0;
         let mut timed = |inst: &mut Instance| -> Result<()> {
-            let t0 = std::time::Instant::now();
+            let t0 = ticks();
             let r = inst.do_step(t, h);
-            in_do_step += t0.elapsed().as_secs_f64();
+            in_do_step += (ticks() - t0) as f64;
             r
         };
         match self.scenario.simulation.algorithm {
@@ -535,5 +542,24 @@ impl Progress {
         if self.shown {
             eprintln!();
         }
+    }
+}
+
+/// A cheap monotonic tick counter for timing each `fmi2DoStep` without the cost of a
+/// clock call: the time-stamp counter on x86-64, nanoseconds elsewhere.
+#[inline]
+fn ticks() -> u64 {
+    #[cfg(target_arch = "x86_64")]
+    {
+        // SAFETY: rdtsc has no preconditions on x86-64.
+        unsafe { core::arch::x86_64::_rdtsc() }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        static START: std::sync::OnceLock<std::time::Instant> = std::sync::OnceLock::new();
+        START
+            .get_or_init(std::time::Instant::now)
+            .elapsed()
+            .as_nanos() as u64
     }
 }
