@@ -273,18 +273,7 @@ fn windowed_rms(t: &[f64], x: &[f64], w: f64) -> (Vec<f64>, Vec<f64>) {
 pub fn paper_cycle(dir: &Path) -> Result<Vec<PathBuf>> {
     let cyc = Table::read(&dir.join("cycle.csv"))?;
     let cur = Table::read(&dir.join("currents.csv"))?;
-    let text = std::fs::read_to_string(dir.join("phases.csv"))
-        .map_err(|e| Error::Io(format!("phases.csv: {e}")))?;
-    let st: Vec<f64> = text
-        .lines()
-        .skip(1)
-        .filter_map(|l| l.rsplit(',').next()?.parse().ok())
-        .collect();
-    if st.len() != 4 {
-        return Err(Error::Io(
-            "phases.csv must hold the four phases of the paper cycle".into(),
-        ));
-    }
+    let st = crate::report::phase_starts(dir)?;
     let (t, tc) = (cyc.col("time")?, cur.col("time")?);
     let end = *t.last().unwrap_or(&0.0);
     let dt = tc[1] - tc[0];

@@ -83,10 +83,8 @@ fn rms3(a: &[f64], b: &[f64], c: &[f64]) -> f64 {
     ((rms(a).powi(2) + rms(b).powi(2) + rms(c).powi(2)) / 3.0).sqrt()
 }
 
-pub fn paper_cycle(dir: &Path) -> Result<String> {
-    let cyc = Table::read(&dir.join("cycle.csv"))?;
-    let cur = Table::read(&dir.join("currents.csv"))?;
-    let run = Table::read(&dir.join("run.csv"))?;
+/// The start times of the four phases of the paper cycle, from `phases.csv`.
+pub fn phase_starts(dir: &Path) -> Result<Vec<f64>> {
     let text = std::fs::read_to_string(dir.join("phases.csv"))
         .map_err(|e| Error::Io(format!("phases.csv: {e}")))?;
     let starts: Vec<f64> = text
@@ -100,6 +98,14 @@ pub fn paper_cycle(dir: &Path) -> Result<String> {
             starts.len()
         )));
     }
+    Ok(starts)
+}
+
+pub fn paper_cycle(dir: &Path) -> Result<String> {
+    let cyc = Table::read(&dir.join("cycle.csv"))?;
+    let cur = Table::read(&dir.join("currents.csv"))?;
+    let run = Table::read(&dir.join("run.csv"))?;
+    let starts = phase_starts(dir)?;
     let t = cyc.col("time")?;
     let end = *t.last().unwrap_or(&0.0);
     let (t1, t2, t3) = (starts[1], starts[2], starts[3]);
