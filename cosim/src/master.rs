@@ -6,7 +6,9 @@
 //! `order`; an instance's inputs are set just before its `doStep(t, h)` from the latest
 //! outputs, so an input fed by an instance earlier in the order sees that instance's value
 //! at t + h, one fed by a later one sees its value at t (one-step delay). Jacobi sets every
-//! input from the outputs at t (one-step delay everywhere).
+//! input from the outputs at t (one-step delay everywhere) and, after 200 steps that measure
+//! each instance's cost, steps the instances on two threads (the costlier ones shared out
+//! first), which busy-wait for each other between steps.
 
 use crate::error::{Error, Result};
 use crate::fmu::Fmu;
@@ -17,7 +19,7 @@ use std::collections::BTreeMap;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 
 /// A resolved real variable: instance index and value reference.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -58,6 +60,11 @@ pub struct System {
     /// Per instance: its connected inputs and their sources.
     inputs: Vec<(Vec<u32>, Vec<Var>)>,
     scratch: Vec<f64>,
+    /// Jacobi: the second thread and the instances it steps (created after a calibration).
+    helper: Option<Helper>,
+    /// Jacobi calibration: doStep ticks per instance over the first steps.
+    cost: Vec<u64>,
+    jacobi_steps: u64,
 }
 
 fn scenario_err(s: &str, message: String) -> Error {
@@ -110,6 +117,9 @@ impl System {
             reads: vec![Vec::new(); instances.len()],
             inputs: vec![(Vec::new(), Vec::new()); instances.len()],
             scratch: Vec::new(),
+            helper: None,
+            cost: vec![0; instances.len()],
+            jacobi_steps: 0,
             instances,
             scenario,
         };
@@ -441,6 +451,44 @@ impl System {
         Ok(summary)
     }
 
+    /// A Jacobi step with the helper thread stepping its instances while this thread steps
+    /// the others; returns the longer of the two doStep times (the critical path).
+    fn parallel_step(&mut self, helper: &Helper, t: f64, h: f64) -> Result<f64> {
+        let g = helper.shared.generation.load(Ordering::Relaxed) + 1;
+        helper.shared.t.store(t.to_bits(), Ordering::Relaxed);
+        helper.shared.h.store(h.to_bits(), Ordering::Relaxed);
+        helper.shared.generation.store(g, Ordering::Release);
+        let mut own = 0u64;
+        let mut result = Ok(());
+        for &i in &helper.mine {
+            let t0 = ticks();
+            if let Err(e) = self.instances[i].do_step(t, h) {
+                result = Err(e);
+                break;
+            }
+            own += ticks() - t0;
+            if let Err(e) = self.refresh(i) {
+                result = Err(e);
+                break;
+            }
+        }
+        let mut spins = 0u32;
+        while helper.shared.done.load(Ordering::Acquire) != g {
+            spin(&mut spins);
+        }
+        result?;
+        if let Some(e) = helper
+            .shared
+            .error
+            .lock()
+            .map_err(|_| Error::Io("helper thread failed".into()))?
+            .take()
+        {
+            return Err(e);
+        }
+        Ok(own.max(helper.shared.ticks.load(Ordering::Relaxed)) as f64)
+    }
+
     fn record(&mut self, recorders: &mut [Recorder], step: u64, t: f64) -> Result<()> {
         let mut fmt = ryu::Buffer::new();
         for r in recorders.iter_mut().filter(|r| step % r.every == 0) {
@@ -489,11 +537,31 @@ impl System {
                 for i in 0..self.instances.len() {
                     self.set_inputs(i)?;
                 }
-                for inst in &mut self.instances {
-                    timed(inst)?;
+                if self.helper.is_none()
+                    && self.jacobi_steps >= CALIBRATION_STEPS
+                    && self.instances.len() > 1
+                {
+                    self.helper = Some(Helper::start(self)?);
                 }
-                for i in 0..self.instances.len() {
-                    self.refresh(i)?;
+                self.jacobi_steps += 1;
+                match self.helper.take() {
+                    Some(helper) => {
+                        let r = self.parallel_step(&helper, t, h);
+                        self.helper = Some(helper);
+                        in_do_step += r?;
+                    }
+                    None => {
+                        for i in 0..self.instances.len() {
+                            let t0 = ticks();
+                            self.instances[i].do_step(t, h)?;
+                            let dt = ticks() - t0;
+                            self.cost[i] += dt;
+                            in_do_step += dt as f64;
+                        }
+                        for i in 0..self.instances.len() {
+                            self.refresh(i)?;
+                        }
+                    }
                 }
             }
         }
@@ -561,5 +629,167 @@ fn ticks() -> u64 {
             .get_or_init(std::time::Instant::now)
             .elapsed()
             .as_nanos() as u64
+    }
+}
+
+/// Busy-waits, yielding the core now and then in case the machine has fewer free cores
+/// than spinning threads.
+#[inline]
+fn spin(count: &mut u32) {
+    *count += 1;
+    if *count % 256 == 0 {
+        std::thread::yield_now();
+    } else {
+        std::hint::spin_loop();
+    }
+}
+
+/// Jacobi steps measured one after the other before the instances are shared out between
+/// the two threads by their measured cost.
+const CALIBRATION_STEPS: u64 = 200;
+
+/// What the helper thread needs of one instance: raw pointers into the `System`, valid
+/// while it lives (instances, read lists and cache rows never move after `build`).
+struct Job {
+    instance: *mut Instance,
+    reads: *const [u32],
+    cache: *mut [f64],
+}
+
+struct Shared {
+    generation: AtomicU64,
+    done: AtomicU64,
+    quit: AtomicBool,
+    t: AtomicU64,
+    h: AtomicU64,
+    ticks: AtomicU64,
+    error: std::sync::Mutex<Option<Error>>,
+}
+
+/// The second thread of the Jacobi algorithm. It steps a fixed set of instances each time
+/// the generation counter moves, with both threads spinning in between (a step lasts
+/// microseconds, too short for a sleeping barrier).
+struct Helper {
+    shared: Arc<Shared>,
+    /// The instances this thread steps itself.
+    mine: Vec<usize>,
+    thread: Option<std::thread::JoinHandle<()>>,
+}
+
+struct Jobs(Vec<Job>);
+// SAFETY: the pointers refer to instances and buffers that only the helper thread touches
+// between a generation's start and its `done`, and that outlive the thread (joined on drop
+// of the `System`, before the instances).
+unsafe impl Send for Jobs {}
+
+impl Helper {
+    fn start(sys: &mut System) -> Result<Helper> {
+        // Longest processing time first into two bins.
+        let mut order: Vec<usize> = (0..sys.instances.len()).collect();
+        order.sort_by_key(|&i| std::cmp::Reverse(sys.cost[i]));
+        let (mut mine, mut theirs, mut a, mut b) = (Vec::new(), Vec::new(), 0u64, 0u64);
+        for i in order {
+            if a <= b {
+                mine.push(i);
+                a += sys.cost[i];
+            } else {
+                theirs.push(i);
+                b += sys.cost[i];
+            }
+        }
+        let jobs = Jobs(
+            theirs
+                .iter()
+                .map(|&i| Job {
+                    instance: &mut sys.instances[i] as *mut Instance,
+                    reads: sys.reads[i].as_slice() as *const [u32],
+                    cache: sys.cache[i].as_mut_slice() as *mut [f64],
+                })
+                .collect(),
+        );
+        let shared = Arc::new(Shared {
+            generation: AtomicU64::new(0),
+            done: AtomicU64::new(0),
+            quit: AtomicBool::new(false),
+            t: AtomicU64::new(0),
+            h: AtomicU64::new(0),
+            ticks: AtomicU64::new(0),
+            error: std::sync::Mutex::new(None),
+        });
+        let s = shared.clone();
+        let thread = std::thread::Builder::new()
+            .name("cosim-jacobi".into())
+            .spawn(move || {
+                let jobs = jobs;
+                let mut seen = 0;
+                let mut buf = Vec::new();
+                loop {
+                    let mut spins = 0u32;
+                    let g = loop {
+                        let g = s.generation.load(Ordering::Acquire);
+                        if g != seen || s.quit.load(Ordering::Relaxed) {
+                            break g;
+                        }
+                        spin(&mut spins);
+                    };
+                    if s.quit.load(Ordering::Relaxed) {
+                        return;
+                    }
+                    seen = g;
+                    let (t, h) = (
+                        f64::from_bits(s.t.load(Ordering::Relaxed)),
+                        f64::from_bits(s.h.load(Ordering::Relaxed)),
+                    );
+                    let mut spent = 0;
+                    for job in &jobs.0 {
+                        // SAFETY: see `Jobs`.
+                        let (inst, reads, cache) =
+                            unsafe { (&mut *job.instance, &*job.reads, &mut *job.cache) };
+                        let t0 = ticks();
+                        let r = inst.do_step(t, h).and_then(|()| {
+                            buf.resize(reads.len(), 0.0);
+                            inst.get_real(reads, &mut buf)
+                        });
+                        spent += ticks() - t0;
+                        match r {
+                            Ok(()) => reads
+                                .iter()
+                                .zip(&buf)
+                                .for_each(|(&vr, &x)| cache[vr as usize] = x),
+                            Err(e) => {
+                                if let Ok(mut slot) = s.error.lock() {
+                                    slot.get_or_insert(e);
+                                }
+                                break;
+                            }
+                        }
+                    }
+                    s.ticks.store(spent, Ordering::Relaxed);
+                    s.done.store(g, Ordering::Release);
+                }
+            })
+            .map_err(|e| Error::Io(format!("cannot start the Jacobi thread: {e}")))?;
+        Ok(Helper {
+            shared,
+            mine,
+            thread: Some(thread),
+        })
+    }
+}
+
+impl Drop for Helper {
+    fn drop(&mut self) {
+        self.shared.quit.store(true, Ordering::Relaxed);
+        self.shared.generation.fetch_add(1, Ordering::Release);
+        if let Some(t) = self.thread.take() {
+            let _ = t.join();
+        }
+    }
+}
+
+impl Drop for System {
+    fn drop(&mut self) {
+        // The helper thread holds pointers into the instances: stop it first.
+        self.helper = None;
     }
 }
