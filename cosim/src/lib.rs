@@ -6,6 +6,7 @@
 //! runs the phases and streams results to fmpy-readable CSV files.
 
 pub mod analysis;
+pub mod csv;
 pub mod error;
 pub mod fmu;
 pub mod instance;

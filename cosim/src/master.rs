@@ -16,7 +16,6 @@ use crate::instance::Instance;
 use crate::md::Kind;
 use crate::scenario::{Algorithm, Condition, Scenario, split_ref};
 use std::collections::BTreeMap;
-use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
@@ -29,7 +28,7 @@ pub struct Var {
 }
 
 struct Recorder {
-    file: std::io::BufWriter<std::fs::File>,
+    file: crate::csv::CsvWriter,
     every: u64,
     vars: Vec<Var>,
     /// The recorded variables grouped by instance, read when this recorder samples.
@@ -321,13 +320,10 @@ impl System {
                 vars.push(var);
             }
             let path = out_dir.join(&r.file);
-            let f = std::fs::File::create(&path)
-                .map_err(|e| Error::Io(format!("cannot create {}: {e}", path.display())))?;
-            let mut file = std::io::BufWriter::with_capacity(1 << 20, f);
-            let header: Vec<String> = std::iter::once("\"time\"".to_string())
-                .chain(r.variables.iter().map(|v| format!("\"{}\"", v.trim())))
+            let columns: Vec<String> = std::iter::once("time".to_string())
+                .chain(r.variables.iter().map(|v| v.trim().to_string()))
                 .collect();
-            writeln!(file, "{}", header.join(",")).map_err(|e| Error::Io(e.to_string()))?;
+            let file = crate::csv::CsvWriter::create(&path, &columns)?;
             recorders.push(Recorder {
                 file,
                 every: every as u64,
@@ -433,8 +429,11 @@ impl System {
             Ok(())
         })();
         progress.finish();
+        let mut written = Ok(());
         for r in &mut recorders {
-            let _ = r.file.flush();
+            if let Err(e) = r.file.finish() {
+                written = Err(e);
+            }
         }
         summary.wall = started.elapsed().as_secs_f64();
         // Ticks to seconds by the run's own ratio.
@@ -445,6 +444,7 @@ impl System {
             0.0
         };
         result?;
+        written?;
         for inst in &mut self.instances {
             inst.terminate()?;
         }
@@ -490,20 +490,14 @@ impl System {
     }
 
     fn record(&mut self, recorders: &mut [Recorder], step: u64, t: f64) -> Result<()> {
-        let mut fmt = ryu::Buffer::new();
         for r in recorders.iter_mut().filter(|r| step % r.every == 0) {
             for (inst, vrs) in &r.fetch {
                 self.fetch(*inst, vrs)?;
             }
-            let io = |e: std::io::Error| Error::Io(e.to_string());
-            r.file.write_all(fmt.format(t).as_bytes()).map_err(io)?;
-            for &v in &r.vars {
-                r.file.write_all(b",").map_err(io)?;
-                r.file
-                    .write_all(fmt.format(self.value(v)).as_bytes())
-                    .map_err(io)?;
-            }
-            r.file.write_all(b"\n").map_err(io)?;
+            let cache = &self.cache;
+            r.file.row(
+                std::iter::once(t).chain(r.vars.iter().map(|v| cache[v.inst][v.vr as usize])),
+            )?;
         }
         Ok(())
     }

@@ -61,54 +61,59 @@ const LIVE: u32 = INST | INIT | DONE | FAIL | CANC | TERM | ERR;
 const READABLE: u32 = INIT | DONE | FAIL | CANC | TERM | ERR;
 const WRITABLE: u32 = INST | INIT | DONE;
 
-/// Which states each FMI function may be called in (FMI 2.0, section 4.2.4). The 34
-/// functions of the common and Co-Simulation API; `fmi2Instantiate`, `fmi2GetVersion` and
-/// `fmi2GetTypesPlatform` need no instance.
-pub static CALL_TABLE: &[(&str, u32)] = &[
-    ("fmi2GetTypesPlatform", u32::MAX),
-    ("fmi2GetVersion", u32::MAX),
-    ("fmi2SetDebugLogging", LIVE),
-    ("fmi2Instantiate", u32::MAX),
-    ("fmi2FreeInstance", LIVE),
-    ("fmi2SetupExperiment", INST),
-    ("fmi2EnterInitializationMode", INST),
-    ("fmi2ExitInitializationMode", INIT),
-    ("fmi2Terminate", DONE | FAIL | CANC),
-    ("fmi2Reset", LIVE),
-    ("fmi2GetReal", READABLE),
-    ("fmi2GetInteger", READABLE),
-    ("fmi2GetBoolean", READABLE),
-    ("fmi2GetString", READABLE),
-    ("fmi2SetReal", WRITABLE),
-    ("fmi2SetInteger", WRITABLE),
-    ("fmi2SetBoolean", WRITABLE),
-    ("fmi2SetString", WRITABLE),
-    ("fmi2GetFMUstate", LIVE),
-    ("fmi2SetFMUstate", LIVE),
-    ("fmi2FreeFMUstate", LIVE),
-    ("fmi2SerializedFMUstateSize", LIVE),
-    ("fmi2SerializeFMUstate", LIVE),
-    ("fmi2DeSerializeFMUstate", LIVE),
-    ("fmi2GetDirectionalDerivative", READABLE),
-    ("fmi2SetRealInputDerivatives", WRITABLE),
-    (
-        "fmi2GetRealOutputDerivatives",
-        DONE | FAIL | CANC | TERM | ERR,
-    ),
-    ("fmi2DoStep", DONE),
-    ("fmi2CancelStep", 0),
-    ("fmi2GetStatus", DONE | FAIL | CANC | TERM),
-    ("fmi2GetRealStatus", DONE | FAIL | CANC | TERM),
-    ("fmi2GetIntegerStatus", DONE | FAIL | CANC | TERM),
-    ("fmi2GetBooleanStatus", DONE | FAIL | CANC | TERM),
-    ("fmi2GetStringStatus", DONE | FAIL | CANC | TERM),
-];
+/// Declares the call table once: the data (`CALL_TABLE`, for tests and documentation) and
+/// the lookup `allowed`, compiled to a `match` (it runs on every FMI call).
+macro_rules! call_table {
+    ($($name:literal => $mask:expr),* $(,)?) => {
+        /// Which states each FMI function may be called in (FMI 2.0, section 4.2.4). The 34
+        /// functions of the common and Co-Simulation API; `fmi2Instantiate`, `fmi2GetVersion`
+        /// and `fmi2GetTypesPlatform` need no instance.
+        pub static CALL_TABLE: &[(&str, u32)] = &[$(($name, $mask)),*];
 
-fn allowed(function: &str) -> u32 {
-    CALL_TABLE
-        .iter()
-        .find(|(f, _)| *f == function)
-        .map_or(0, |(_, m)| *m)
+        fn allowed(function: &str) -> u32 {
+            match function {
+                $($name => $mask,)*
+                _ => 0,
+            }
+        }
+    };
+}
+
+call_table! {
+    "fmi2GetTypesPlatform" => u32::MAX,
+    "fmi2GetVersion" => u32::MAX,
+    "fmi2SetDebugLogging" => LIVE,
+    "fmi2Instantiate" => u32::MAX,
+    "fmi2FreeInstance" => LIVE,
+    "fmi2SetupExperiment" => INST,
+    "fmi2EnterInitializationMode" => INST,
+    "fmi2ExitInitializationMode" => INIT,
+    "fmi2Terminate" => DONE | FAIL | CANC,
+    "fmi2Reset" => LIVE,
+    "fmi2GetReal" => READABLE,
+    "fmi2GetInteger" => READABLE,
+    "fmi2GetBoolean" => READABLE,
+    "fmi2GetString" => READABLE,
+    "fmi2SetReal" => WRITABLE,
+    "fmi2SetInteger" => WRITABLE,
+    "fmi2SetBoolean" => WRITABLE,
+    "fmi2SetString" => WRITABLE,
+    "fmi2GetFMUstate" => LIVE,
+    "fmi2SetFMUstate" => LIVE,
+    "fmi2FreeFMUstate" => LIVE,
+    "fmi2SerializedFMUstateSize" => LIVE,
+    "fmi2SerializeFMUstate" => LIVE,
+    "fmi2DeSerializeFMUstate" => LIVE,
+    "fmi2GetDirectionalDerivative" => READABLE,
+    "fmi2SetRealInputDerivatives" => WRITABLE,
+    "fmi2GetRealOutputDerivatives" => DONE | FAIL | CANC | TERM | ERR,
+    "fmi2DoStep" => DONE,
+    "fmi2CancelStep" => 0,
+    "fmi2GetStatus" => DONE | FAIL | CANC | TERM,
+    "fmi2GetRealStatus" => DONE | FAIL | CANC | TERM,
+    "fmi2GetIntegerStatus" => DONE | FAIL | CANC | TERM,
+    "fmi2GetBooleanStatus" => DONE | FAIL | CANC | TERM,
+    "fmi2GetStringStatus" => DONE | FAIL | CANC | TERM,
 }
 
 const SNAPSHOT_MAGIC: u64 = u64::from_le_bytes(*b"FMI2SNAP");

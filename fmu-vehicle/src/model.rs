@@ -16,6 +16,8 @@ pub struct MotorCar {
     /// The force-derived outputs (loads, creep, mesh, suspension forces, accelerations,
     /// energy) lag the state until a getter asks for one of them.
     diagnostics_stale: bool,
+    /// `E_mech` likewise, on its own (it costs a pass over all elements).
+    energy_stale: bool,
     h: f64,
     multirate: bool,
     /// Integrator scratch (not part of the state).
@@ -100,8 +102,16 @@ impl MotorCar {
     }
 
     fn is_diagnostic(vr: u32) -> bool {
-        REALS[vr as usize].causality == fmi2::Causality::Output
-            && !KINEMATIC.iter().any(|r| r.vr() == vr)
+        static DIAGNOSTIC: std::sync::OnceLock<Vec<bool>> = std::sync::OnceLock::new();
+        let table = DIAGNOSTIC.get_or_init(|| {
+            (0..REALS.len() as u32)
+                .map(|vr| {
+                    REALS[vr as usize].causality == fmi2::Causality::Output
+                        && !KINEMATIC.iter().any(|r| r.vr() == vr)
+                })
+                .collect()
+        });
+        table[vr as usize]
     }
 
     /// Outputs derived from the forces: one extra evaluation of the equations of motion.
@@ -139,13 +149,20 @@ impl MotorCar {
         set_run(v, R::F_yd1L, d.yaw_damper);
         v[R::F_res] = d.resistance;
         v[R::P_motors] = d.motor_power;
+    }
+
+    /// The mechanical energy (a pass over every element): computed only when asked for.
+    fn write_energy(&self, v: &mut Values) {
+        let veh = self.vehicle.as_deref().expect("initialised");
         v[R::E_mech] = veh.energy(&self.y) - self.energy0;
     }
 
     fn write_outputs(&mut self, v: &mut Values) {
         self.write_kinematic_outputs(v);
         self.write_diagnostics(v);
+        self.write_energy(v);
         self.diagnostics_stale = false;
+        self.energy_stale = false;
     }
 }
 
@@ -200,6 +217,7 @@ impl fmi2::Model for MotorCar {
             y: vec![0.0; NY],
             energy0: 0.0,
             diagnostics_stale: false,
+            energy_stale: false,
             h: 2e-5,
             multirate: true,
             scratch: Box::new([[0.0; NY]; 5]),
@@ -273,6 +291,7 @@ impl fmi2::Model for MotorCar {
         }
         self.write_kinematic_outputs(v);
         self.diagnostics_stale = true;
+        self.energy_stale = true;
         Ok(())
     }
 
@@ -284,11 +303,16 @@ impl fmi2::Model for MotorCar {
             self.write_diagnostics(values);
             self.diagnostics_stale = false;
         }
+        if self.energy_stale && kind == fmi2::Kind::Real && vrs.contains(&R::E_mech.vr()) {
+            self.write_energy(values);
+            self.energy_stale = false;
+        }
     }
 
     fn save(&self, w: &mut StateWriter) {
         w.bool(self.vehicle.is_some());
         w.bool(self.diagnostics_stale);
+        w.bool(self.energy_stale);
         w.f64(self.energy0);
         w.f64s(&self.y);
     }
@@ -296,6 +320,7 @@ impl fmi2::Model for MotorCar {
     fn load(&mut self, r: &mut StateReader, v: &Values) -> Result<(), StateError> {
         let initialised = r.bool()?;
         self.diagnostics_stale = r.bool()?;
+        self.energy_stale = r.bool()?;
         self.energy0 = r.f64()?;
         r.f64s_into(&mut self.y)?;
         self.h = v[R::h_int];
