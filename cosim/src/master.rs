@@ -30,6 +30,8 @@ pub struct Var {
 struct Recorder {
     file: crate::csv::CsvWriter,
     every: u64,
+    /// Steps until the next sample.
+    countdown: u64,
     vars: Vec<Var>,
     /// The recorded variables grouped by instance, read when this recorder samples.
     fetch: Vec<(usize, Vec<u32>)>,
@@ -327,6 +329,7 @@ impl System {
             recorders.push(Recorder {
                 file,
                 every: every as u64,
+                countdown: every as u64,
                 vars,
                 fetch,
             });
@@ -489,8 +492,17 @@ impl System {
         Ok(own.max(helper.shared.ticks.load(Ordering::Relaxed)) as f64)
     }
 
+    /// Samples the recorders due at `step` (called for every step in order, from 0).
     fn record(&mut self, recorders: &mut [Recorder], step: u64, t: f64) -> Result<()> {
-        for r in recorders.iter_mut().filter(|r| step % r.every == 0) {
+        for r in recorders.iter_mut() {
+            // A countdown instead of `step % every` (an integer division every step).
+            if step != 0 {
+                r.countdown -= 1;
+                if r.countdown > 0 {
+                    continue;
+                }
+            }
+            r.countdown = r.every;
             for (inst, vrs) in &r.fetch {
                 self.fetch(*inst, vrs)?;
             }

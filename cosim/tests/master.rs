@@ -170,6 +170,51 @@ fn bad_input_names_the_culprit() {
 }
 
 #[test]
+fn an_fmu_that_is_not_co_simulation_or_fails_a_step_is_named() {
+    let dir = tmp("notcs");
+    // A model-exchange-only FMU (the MotorCar's description without its CoSimulation element).
+    let (_, car) = fmus();
+    let md = {
+        let mut z = zip::ZipArchive::new(std::fs::File::open(&car).unwrap()).unwrap();
+        let mut s = String::new();
+        std::io::Read::read_to_string(&mut z.by_name("modelDescription.xml").unwrap(), &mut s)
+            .unwrap();
+        s
+    };
+    let start = md.find("<CoSimulation").unwrap();
+    let end = start + md[start..].find("/>").unwrap() + 2;
+    let me = format!(
+        "{}<ModelExchange modelIdentifier=\"MotorCar\"/>{}",
+        &md[..start],
+        &md[end..]
+    );
+    let path = dir.join("me.fmu");
+    let mut z = zip::ZipWriter::new(std::fs::File::create(&path).unwrap());
+    z.start_file(
+        "modelDescription.xml",
+        zip::write::SimpleFileOptions::default(),
+    )
+    .unwrap();
+    std::io::Write::write_all(&mut z, me.as_bytes()).unwrap();
+    z.finish().unwrap();
+    let e = Fmu::load(&path).err().unwrap().to_string();
+    assert!(e.contains("not a Co-Simulation FMU"), "{e}");
+    // A step that fails: an internal step far beyond the car's stability limit.
+    let body = "[simulation]\nstep = 1e-2\nstop_time = 2.0\n";
+    let p = scenario(&dir, body, &coupling());
+    let text = std::fs::read_to_string(&p).unwrap().replace(
+        "name = \"car\"\nfmu = \"car\"\n",
+        "name = \"car\"\nfmu = \"car\"\nparameters = { h_int = 1e-3 }\n",
+    );
+    std::fs::write(&p, text).unwrap();
+    let e = run(&p, &dir).err().unwrap();
+    assert!(
+        e.contains("car: fmi2DoStep returned fmi2Error") && e.contains("diverged"),
+        "{e}"
+    );
+}
+
+#[test]
 fn a_failing_phase_keeps_what_was_recorded() {
     let dir = tmp("timeout");
     let body = "[simulation]\nstep = 1e-4\nstop_time = 1.0\n[[phases]]\nname = \"never\"\nuntil = \"car.v >= 100\"\ntimeout = 0.05\n[[record]]\nfile = \"r.csv\"\ninterval = 1e-3\nvariables = [\"car.v\"]\n";
