@@ -127,13 +127,23 @@ pub fn panel(
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], color));
         }
     }
+    legend(&mut c)
+}
+
+/// The legend box every figure uses.
+fn legend<'a, DB: DrawingBackend + 'a>(
+    c: &mut ChartContext<
+        'a,
+        DB,
+        Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+    >,
+) -> Result<()> {
     c.configure_series_labels()
-        .background_style(WHITE.mix(0.8))
+        .background_style(WHITE.mix(0.85))
         .border_style(BLACK)
         .label_font((FONT, 13))
         .draw()
-        .map_err(perr)?;
-    Ok(())
+        .map_err(perr)
 }
 
 /// A figure of `panels` rows written to `path`.
@@ -250,12 +260,7 @@ fn spectrogram(
         .label(*label)
         .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], color));
     }
-    c.configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .label_font((FONT, 13))
-        .draw()
-        .map_err(perr)?;
+    legend(&mut c)?;
     root.present().map_err(perr)?;
     Ok(())
 }
