@@ -10,16 +10,19 @@ use std::ffi::{CStr, CString, c_char, c_int, c_void};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-/// The unzipped FMU: its folder (removed on drop) and model description.
-pub struct Unzipped {
-    pub dir: PathBuf,
-    pub md: ModelDescription,
+/// A temporary folder, removed on drop.
+pub struct TempDir(pub PathBuf);
+
+impl Drop for TempDir {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
 }
 
-impl Drop for Unzipped {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.dir);
-    }
+/// The unzipped FMU: its folder (removed on drop) and model description.
+pub struct Unzipped {
+    pub dir: TempDir,
+    pub md: ModelDescription,
 }
 
 static COUNTER: AtomicUsize = AtomicUsize::new(0);
@@ -37,48 +40,32 @@ pub fn unzip(path: &Path) -> Result<Unzipped> {
     let mut zip =
         zip::ZipArchive::new(file).map_err(|e| fmu_err(path, format!("not a zip archive: {e}")))?;
     let n = COUNTER.fetch_add(1, Ordering::Relaxed);
-    let dir = std::env::temp_dir().join(format!("cosim-{}-{n}", std::process::id()));
-    zip.extract(&dir)
+    // Owned before extracting, so that a failure anywhere below removes the folder.
+    let dir = TempDir(std::env::temp_dir().join(format!("cosim-{}-{n}", std::process::id())));
+    zip.extract(&dir.0)
         .map_err(|e| fmu_err(path, format!("cannot unzip: {e}")))?;
-    let mut u = Unzipped {
-        dir,
-        md: placeholder(),
-    };
-    let xml = std::fs::read_to_string(u.dir.join("modelDescription.xml"))
+    let xml = std::fs::read_to_string(dir.0.join("modelDescription.xml"))
         .map_err(|e| fmu_err(path, format!("no modelDescription.xml: {e}")))?;
-    u.md = md::parse(&xml).map_err(|message| Error::ModelDescription {
+    let md = md::parse(&xml).map_err(|message| Error::ModelDescription {
         path: path.display().to_string(),
         message,
     })?;
-    if u.md.fmi_version != "2.0" {
+    if md.fmi_version != "2.0" {
         return Err(fmu_err(
             path,
             format!(
                 "fmiVersion is '{}', only FMI 2.0 is supported",
-                u.md.fmi_version
+                md.fmi_version
             ),
         ));
     }
-    if u.md.cs_model_identifier.is_none() {
+    if md.cs_model_identifier.is_none() {
         return Err(fmu_err(
             path,
             "not a Co-Simulation FMU (no CoSimulation element)",
         ));
     }
-    Ok(u)
-}
-
-fn placeholder() -> ModelDescription {
-    ModelDescription {
-        fmi_version: String::new(),
-        model_name: String::new(),
-        guid: String::new(),
-        description: String::new(),
-        cs_model_identifier: None,
-        can_handle_variable_step: false,
-        default_step: None,
-        variables: Vec::new(),
-    }
+    Ok(Unzipped { dir, md })
 }
 
 macro_rules! functions {
@@ -168,6 +155,7 @@ impl Fmu {
             .expect("checked by unzip");
         let so = unzipped
             .dir
+            .0
             .join("binaries")
             .join("linux64")
             .join(format!("{id}.so"));
@@ -219,7 +207,7 @@ impl Fmu {
 
     /// `file:///…/resources` of the unzipped FMU.
     pub fn resource_uri(&self) -> String {
-        format!("file://{}", self.unzipped.dir.join("resources").display())
+        format!("file://{}", self.unzipped.dir.0.join("resources").display())
     }
 }
 

@@ -197,7 +197,12 @@ fn all_34_functions_are_exported_and_in_the_call_table() {
         fmi2GetBooleanStatus as *const () as usize,
         fmi2GetStringStatus as *const () as usize,
     ];
-    assert!(fns.iter().all(|&f| f != 0));
+    // Naming each symbol above is the existence check (it would not link otherwise); all
+    // 34 are distinct functions, and the call table covers exactly them.
+    let mut distinct = fns.to_vec();
+    distinct.sort_unstable();
+    distinct.dedup();
+    assert_eq!(distinct.len(), 34);
     assert_eq!(fmi2::instance::CALL_TABLE.len(), 34);
     assert_eq!(
         unsafe { CStr::from_ptr(fmi2GetVersion()) }

@@ -41,23 +41,6 @@ pub mod dof {
     pub const fn rotor(j: usize) -> usize {
         62 + j
     }
-    /// Names of all 66 DOF in state order (Table 2 notation).
-    pub fn names() -> Vec<String> {
-        let six = ["X", "Y", "Z", "Phi", "theta", "Psi"];
-        let mut v: Vec<String> = six.iter().map(|s| format!("{s}_c")).collect();
-        for k in 1..=2 {
-            v.extend(six.iter().map(|s| format!("{s}_f{k}")));
-        }
-        for j in 1..=4 {
-            v.extend(six.iter().map(|s| format!("{s}_w{j}")));
-        }
-        v.extend((1..=8).map(|i| format!("theta_a{i}")));
-        v.extend((1..=4).map(|j| format!("theta_b{j}")));
-        v.extend((1..=4).map(|j| format!("theta_g{j}")));
-        v.extend((1..=4).map(|j| format!("theta_p{j}")));
-        v.extend((1..=4).map(|j| format!("theta_r{j}")));
-        v
-    }
 }
 
 /// Where an element end sits: translation DOF (three from `t`), rotation DOF about x, y, z,
@@ -347,7 +330,6 @@ pub struct Vehicle {
     /// Weights acting at the reference points: body, frames, wheelset groups (without the
     /// gearbox, whose weight is a `Constant` element at its CoG).
     pub weights: Vec<(usize, f64)>,
-    pub gravity: f64,
     /// Running resistance coefficients in SI: F = m_t·(a + b v + c v²), v in m/s, m_t in t.
     pub resistance: [f64; 3],
     pub total_mass: f64,

@@ -144,10 +144,3 @@ impl Gear {
         (total * norm, slope * norm)
     }
 }
-
-impl Gear {
-    /// dL̂/dφ, the slope of [`Gear::shape`].
-    pub fn shape_slope(&self, phase: f64) -> f64 {
-        self.shape_and_slope(phase).1
-    }
-}

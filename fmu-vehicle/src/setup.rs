@@ -552,7 +552,6 @@ pub fn build(v: &Values) -> Result<Vehicle, ModelError> {
         drive,
         k_ar: v[R::k_ar],
         weights,
-        gravity: g,
         resistance,
         total_mass: st.total_mass,
         spin_inertia: [v[R::J_w], v[R::J_g]],

@@ -52,7 +52,8 @@ fn static_equilibrium_loads_and_deflections() {
     // Secondary: each air spring carries a quarter of the body; deflection F/k.
     let f_as = start(R::m_c) * g / 4.0;
     assert!((car.get(R::F_as1L) - f_as).abs() < 1e-6 * f_as);
-    let d_sec = f_as / start(R::kz_as);
+    // The model's spring force over the stiffness against the worked value of vehicle-model.md §9.
+    let d_sec = car.get(R::F_as1L) / start(R::kz_as);
     assert!(
         (d_sec - 0.380).abs() < 0.001,
         "secondary static deflection {d_sec}"
@@ -62,7 +63,7 @@ fn static_equilibrium_loads_and_deflections() {
     let frame_group = start(R::m_f) + 2.0 * (start(R::m_st) + start(R::m_rot));
     let f_p = (start(R::m_c) * g / 2.0 + frame_group * g + 2.0 * hanger) / 4.0;
     assert!((car.get(R::F_pz1L) - f_p).abs() < 1e-6 * f_p);
-    let d_p = f_p / start(R::kz_p);
+    let d_p = car.get(R::F_pz1L) / start(R::kz_p);
     assert!(
         (d_p - 0.0478).abs() < 0.0002,
         "primary static deflection {d_p}"
@@ -124,7 +125,10 @@ fn gear_geometry_and_stiffness_match_iso_values() {
     let steps = 20_000;
     let integral: f64 = (0..steps)
         .map(|k| {
-            g.shape_slope(a + (k as f64 + 0.5) * (b - a) / steps as f64) * (b - a) / steps as f64
+            g.shape_and_slope(a + (k as f64 + 0.5) * (b - a) / steps as f64)
+                .1
+                * (b - a)
+                / steps as f64
         })
         .sum();
     assert!((integral - (g.shape(b) - g.shape(a))).abs() < 1e-3);
