@@ -70,6 +70,8 @@ macro_rules! call_table {
         /// and `fmi2GetTypesPlatform` need no instance.
         pub static CALL_TABLE: &[(&str, u32)] = &[$(($name, $mask)),*];
 
+        // Inlined so that the match on a constant name folds to the constant mask.
+        #[inline(always)]
         fn allowed(function: &str) -> u32 {
             match function {
                 $($name => $mask,)*
@@ -222,6 +224,7 @@ impl<M: Model> Instance<M> {
     }
 
     /// Checks the call sequence for `function`.
+    #[inline(always)]
     pub fn enter(&self, function: &'static str) -> Result<(), CallError> {
         if allowed(function) & (self.state as u32) != 0 {
             Ok(())
@@ -328,7 +331,7 @@ impl<M: Model> Instance<M> {
     fn lookup(function: &'static str, kind: Kind, vr: u32) -> Result<&'static Variable, CallError> {
         Self::table(kind)
             .get(vr as usize)
-            .ok_or(CallError::UnknownVr {
+            .ok_or_else(|| CallError::UnknownVr {
                 function,
                 kind: kind.as_str(),
                 vr,
