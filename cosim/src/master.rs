@@ -32,9 +32,71 @@ struct Recorder {
     every: u64,
     /// Steps until the next sample.
     countdown: u64,
-    vars: Vec<Var>,
+    /// Cache slot of each column after the time.
+    slots: Vec<usize>,
     /// The recorded variables grouped by instance, read when this recorder samples.
-    fetch: Vec<(usize, Vec<u32>)>,
+    fetch: Vec<(usize, Reads)>,
+}
+
+/// Reals of one instance read together (one `fmi2GetReal`) into the master's cache.
+#[derive(Debug, Clone, Default)]
+struct Reads {
+    vrs: Vec<u32>,
+    /// Cache slot of each.
+    slots: Vec<usize>,
+    buf: Vec<f64>,
+}
+
+impl Reads {
+    fn push(&mut self, vr: u32, slot: usize) {
+        if !self.vrs.contains(&vr) {
+            self.vrs.push(vr);
+            self.slots.push(slot);
+            self.buf.push(f64::NAN);
+        }
+    }
+
+    /// Reads the values into `buf`.
+    fn get(&mut self, inst: &mut Instance) -> Result<()> {
+        if self.vrs.is_empty() {
+            return Ok(());
+        }
+        inst.get_real(&self.vrs, &mut self.buf)
+    }
+
+    /// Copies `buf` into the cache.
+    fn store(&self, cache: &mut [f64]) {
+        for (&slot, &x) in self.slots.iter().zip(&self.buf) {
+            cache[slot] = x;
+        }
+    }
+
+    fn fetch(&mut self, inst: &mut Instance, cache: &mut [f64]) -> Result<()> {
+        self.get(inst)?;
+        self.store(cache);
+        Ok(())
+    }
+}
+
+/// The connected inputs of one instance, set together (one `fmi2SetReal`) from the cache.
+#[derive(Debug, Clone, Default)]
+struct Inputs {
+    vrs: Vec<u32>,
+    /// Cache slot of each input's source.
+    sources: Vec<usize>,
+    buf: Vec<f64>,
+}
+
+impl Inputs {
+    fn set(&mut self, inst: &mut Instance, cache: &[f64]) -> Result<()> {
+        if self.vrs.is_empty() {
+            return Ok(());
+        }
+        for (b, &slot) in self.buf.iter_mut().zip(&self.sources) {
+            *b = cache[slot];
+        }
+        inst.set_real(&self.vrs, &self.buf)
+    }
 }
 
 /// Summary of a run.
@@ -43,7 +105,9 @@ pub struct Summary {
     pub simulated: f64,
     pub wall: f64,
     /// Wall time spent inside the FMUs' `fmi2DoStep` (everything else is the master's:
-    /// getters, setters, recording, phase logic).
+    /// getters, setters, recording, phase logic). Gauss–Seidel times the doStep calls of
+    /// one step in [`TIMING_STRIDE`], drawn at random, and scales up: timing every call
+    /// would itself cost about 1 % of the run.
     pub in_fmus: f64,
     /// Start time of each phase entered, with its name.
     pub phases: Vec<(String, f64)>,
@@ -54,13 +118,13 @@ pub struct System {
     pub scenario: Scenario,
     instances: Vec<Instance>,
     order: Vec<usize>,
-    /// Latest value of every real read, per instance, indexed by value reference.
-    cache: Vec<Vec<f64>>,
+    /// Latest value of every real read: instance i's value reference vr at `base[i] + vr`.
+    cache: Vec<f64>,
+    base: Vec<usize>,
     /// Per instance: the reals to read after each of its steps (coupling, conditions).
-    reads: Vec<Vec<u32>>,
+    reads: Vec<Reads>,
     /// Per instance: its connected inputs and their sources.
-    inputs: Vec<(Vec<u32>, Vec<Var>)>,
-    scratch: Vec<f64>,
+    inputs: Vec<Inputs>,
     /// Jacobi: the second thread and the instances it steps (created after a calibration).
     helper: Option<Helper>,
     /// Jacobi calibration: doStep ticks per instance over the first steps.
@@ -99,25 +163,26 @@ impl System {
             }
             instances.push(Instance::new(fmu.clone(), &spec.name)?);
         }
+        let mut base = Vec::new();
+        let mut slots = 0;
+        for i in &instances {
+            base.push(slots);
+            slots += i
+                .fmu
+                .md()
+                .variables
+                .iter()
+                .filter(|v| v.kind == Kind::Real)
+                .map(|v| v.value_reference as usize + 1)
+                .max()
+                .unwrap_or(0);
+        }
         let mut sys = System {
             order: Vec::new(),
-            cache: instances
-                .iter()
-                .map(|i| {
-                    let n = i
-                        .fmu
-                        .md()
-                        .variables
-                        .iter()
-                        .filter(|v| v.kind == Kind::Real)
-                        .map(|v| v.value_reference as usize + 1)
-                        .max();
-                    vec![f64::NAN; n.unwrap_or(0)]
-                })
-                .collect(),
-            reads: vec![Vec::new(); instances.len()],
-            inputs: vec![(Vec::new(), Vec::new()); instances.len()],
-            scratch: Vec::new(),
+            cache: vec![f64::NAN; slots],
+            base,
+            reads: vec![Reads::default(); instances.len()],
+            inputs: vec![Inputs::default(); instances.len()],
             helper: None,
             cost: vec![0; instances.len()],
             jacobi_steps: 0,
@@ -145,14 +210,17 @@ impl System {
                 .ok_or_else(|| scenario_err(&sp, format!("connection '{c}' needs 'a.x -> b.y'")))?;
             let from = sys.resolve(&sp, l, &["output"])?;
             let to = sys.resolve(&sp, r, &["input"])?;
-            if sys.inputs[to.inst].0.contains(&to.vr) {
+            let slot = sys.slot(from);
+            let inputs = &mut sys.inputs[to.inst];
+            if inputs.vrs.contains(&to.vr) {
                 return Err(scenario_err(
                     &sp,
                     format!("input '{}' is connected twice", r.trim()),
                 ));
             }
-            sys.inputs[to.inst].0.push(to.vr);
-            sys.inputs[to.inst].1.push(from);
+            inputs.vrs.push(to.vr);
+            inputs.sources.push(slot);
+            inputs.buf.push(f64::NAN);
             sys.read(from);
         }
         for i in 0..sys.instances.len() {
@@ -252,45 +320,26 @@ impl System {
         }
     }
 
+    fn slot(&self, v: Var) -> usize {
+        self.base[v.inst] + v.vr as usize
+    }
+
+    /// Adds `v` to what is read after each step of its instance.
     fn read(&mut self, v: Var) {
-        if !self.reads[v.inst].contains(&v.vr) {
-            self.reads[v.inst].push(v.vr);
-        }
+        let slot = self.slot(v);
+        self.reads[v.inst].push(v.vr, slot);
     }
 
     fn refresh(&mut self, inst: usize) -> Result<()> {
-        let vrs = std::mem::take(&mut self.reads[inst]);
-        let r = self.fetch(inst, &vrs);
-        self.reads[inst] = vrs;
-        r
-    }
-
-    fn fetch(&mut self, inst: usize, vrs: &[u32]) -> Result<()> {
-        if vrs.is_empty() {
-            return Ok(());
-        }
-        self.scratch.resize(vrs.len(), 0.0);
-        self.instances[inst].get_real(vrs, &mut self.scratch)?;
-        for (&vr, &x) in vrs.iter().zip(&self.scratch) {
-            self.cache[inst][vr as usize] = x;
-        }
-        Ok(())
+        self.reads[inst].fetch(&mut self.instances[inst], &mut self.cache)
     }
 
     fn value(&self, v: Var) -> f64 {
-        self.cache[v.inst][v.vr as usize]
+        self.cache[self.slot(v)]
     }
 
     fn set_inputs(&mut self, inst: usize) -> Result<()> {
-        let (vrs, sources) = &self.inputs[inst];
-        if vrs.is_empty() {
-            return Ok(());
-        }
-        self.scratch.clear();
-        for &v in sources {
-            self.scratch.push(self.cache[v.inst][v.vr as usize]);
-        }
-        self.instances[inst].set_real(vrs, &self.scratch)
+        self.inputs[inst].set(&mut self.instances[inst], &self.cache)
     }
 
     /// Runs the phases, recording to `out_dir`. `stop` is polled every step (Ctrl-C).
@@ -311,15 +360,20 @@ impl System {
                     ),
                 ));
             }
-            let mut vars = Vec::new();
-            let mut fetch: Vec<(usize, Vec<u32>)> = Vec::new();
+            let mut slots = Vec::new();
+            let mut fetch: Vec<(usize, Reads)> = Vec::new();
             for v in &r.variables {
                 let var = self.resolve(sp, v, &[])?;
+                let slot = self.slot(var);
                 match fetch.iter_mut().find(|(i, _)| *i == var.inst) {
-                    Some((_, vrs)) => vrs.push(var.vr),
-                    None => fetch.push((var.inst, vec![var.vr])),
+                    Some((_, reads)) => reads.push(var.vr, slot),
+                    None => {
+                        let mut reads = Reads::default();
+                        reads.push(var.vr, slot);
+                        fetch.push((var.inst, reads));
+                    }
                 }
-                vars.push(var);
+                slots.push(slot);
             }
             let path = out_dir.join(&r.file);
             let columns: Vec<String> = std::iter::once("time".to_string())
@@ -330,7 +384,7 @@ impl System {
                 file,
                 every: every as u64,
                 countdown: every as u64,
-                vars,
+                slots,
                 fetch,
             });
             outputs.push(path);
@@ -360,7 +414,9 @@ impl System {
         }
         let started = std::time::Instant::now();
         let ticks0 = ticks();
-        let mut in_fmus = 0.0;
+        // doStep ticks of the timed steps, and how many steps were timed.
+        let (mut in_fmus, mut timed) = (0u64, 0u64);
+        let mut sampler = Sampler::new();
         let mut summary = Summary {
             simulated: 0.0,
             wall: 0.0,
@@ -421,7 +477,10 @@ impl System {
                 if stop.load(Ordering::Relaxed) {
                     return Err(Error::Io(format!("interrupted at t = {t:.4} s")));
                 }
-                in_fmus += self.step(t, h)?;
+                if let Some(spent) = self.step(t, h, sampler.next())? {
+                    in_fmus += spent;
+                    timed += 1;
+                }
                 step += 1;
                 if progress.due() {
                     progress.show(step as f64 * h, stop_time, started.elapsed().as_secs_f64());
@@ -439,10 +498,10 @@ impl System {
             }
         }
         summary.wall = started.elapsed().as_secs_f64();
-        // Ticks to seconds by the run's own ratio.
+        // Scaled from the timed steps to all; ticks to seconds by the run's own ratio.
         let total = (ticks() - ticks0) as f64;
-        summary.in_fmus = if total > 0.0 {
-            summary.wall * in_fmus / total
+        summary.in_fmus = if total > 0.0 && timed > 0 {
+            summary.wall * (in_fmus as f64 * step as f64 / timed as f64) / total
         } else {
             0.0
         };
@@ -456,7 +515,7 @@ impl System {
 
     /// A Jacobi step with the helper thread stepping its instances while this thread steps
     /// the others; returns the longer of the two doStep times (the critical path).
-    fn parallel_step(&mut self, helper: &Helper, t: f64, h: f64) -> Result<f64> {
+    fn parallel_step(&mut self, helper: &Helper, t: f64, h: f64) -> Result<u64> {
         let g = helper.shared.generation.load(Ordering::Relaxed) + 1;
         helper.shared.t.store(t.to_bits(), Ordering::Relaxed);
         helper.shared.h.store(h.to_bits(), Ordering::Relaxed);
@@ -480,6 +539,9 @@ impl System {
             spin(&mut spins);
         }
         result?;
+        for &i in &helper.theirs {
+            self.reads[i].store(&mut self.cache);
+        }
         if let Some(e) = helper
             .shared
             .error
@@ -489,7 +551,7 @@ impl System {
         {
             return Err(e);
         }
-        Ok(own.max(helper.shared.ticks.load(Ordering::Relaxed)) as f64)
+        Ok(own.max(helper.shared.ticks.load(Ordering::Relaxed)))
     }
 
     /// Samples the recorders due at `step` (called for every step in order, from 0).
@@ -503,13 +565,12 @@ impl System {
                 }
             }
             r.countdown = r.every;
-            for (inst, vrs) in &r.fetch {
-                self.fetch(*inst, vrs)?;
+            for (inst, reads) in &mut r.fetch {
+                reads.fetch(&mut self.instances[*inst], &mut self.cache)?;
             }
             let cache = &self.cache;
-            r.file.row(
-                std::iter::once(t).chain(r.vars.iter().map(|v| cache[v.inst][v.vr as usize])),
-            )?;
+            r.file
+                .row(std::iter::once(t).chain(r.slots.iter().map(|&s| cache[s])))?;
         }
         Ok(())
     }
@@ -521,22 +582,27 @@ impl System {
         Ok(())
     }
 
-    /// One communication step from t; returns the [`ticks`] spent inside `fmi2DoStep`.
-    fn step(&mut self, t: f64, h: f64) -> Result<f64> {
-        let mut in_do_step = 0.0;
-        let mut timed = |inst: &mut Instance| -> Result<()> {
-            let t0 = ticks();
-            let r = inst.do_step(t, h);
-            in_do_step += (ticks() - t0) as f64;
-            r
-        };
+    /// One communication step from t; returns the [`ticks`] spent inside `fmi2DoStep` if
+    /// this step was timed (`time`, or always for Jacobi).
+    fn step(&mut self, t: f64, h: f64, time: bool) -> Result<Option<u64>> {
+        let mut in_do_step = 0;
         match self.scenario.simulation.algorithm {
             Algorithm::GaussSeidel => {
                 for k in 0..self.order.len() {
                     let i = self.order[k];
                     self.set_inputs(i)?;
-                    timed(&mut self.instances[i])?;
+                    if time {
+                        let t0 = ticks();
+                        let r = self.instances[i].do_step(t, h);
+                        in_do_step += ticks() - t0;
+                        r?;
+                    } else {
+                        self.instances[i].do_step(t, h)?;
+                    }
                     self.refresh(i)?;
+                }
+                if !time {
+                    return Ok(None);
                 }
             }
             Algorithm::Jacobi => {
@@ -562,7 +628,7 @@ impl System {
                             self.instances[i].do_step(t, h)?;
                             let dt = ticks() - t0;
                             self.cost[i] += dt;
-                            in_do_step += dt as f64;
+                            in_do_step += dt;
                         }
                         for i in 0..self.instances.len() {
                             self.refresh(i)?;
@@ -571,7 +637,30 @@ impl System {
                 }
             }
         }
-        Ok(in_do_step)
+        Ok(Some(in_do_step))
+    }
+}
+
+/// One step in this many, on average, has its doStep calls timed.
+pub const TIMING_STRIDE: u64 = 8;
+
+/// Picks the timed steps at random (xorshift64), so that no periodic pattern of the run,
+/// such as recording every k-th step, is sampled more or less often than the rest.
+struct Sampler(u64);
+
+impl Sampler {
+    fn new() -> Sampler {
+        Sampler(0x9E37_79B9_7F4A_7C15)
+    }
+
+    #[inline]
+    fn next(&mut self) -> bool {
+        let mut x = self.0;
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        self.0 = x;
+        x <= u64::MAX / TIMING_STRIDE
     }
 }
 
@@ -655,11 +744,10 @@ fn spin(count: &mut u32) {
 const CALIBRATION_STEPS: u64 = 200;
 
 /// What the helper thread needs of one instance: raw pointers into the `System`, valid
-/// while it lives (instances, read lists and cache rows never move after `build`).
+/// while it lives (instances and read lists never move after `build`).
 struct Job {
     instance: *mut Instance,
-    reads: *const [u32],
-    cache: *mut [f64],
+    reads: *mut Reads,
 }
 
 struct Shared {
@@ -677,8 +765,9 @@ struct Shared {
 /// microseconds, too short for a sleeping barrier).
 struct Helper {
     shared: Arc<Shared>,
-    /// The instances this thread steps itself.
+    /// The instances this thread steps itself, and those the helper steps.
     mine: Vec<usize>,
+    theirs: Vec<usize>,
     thread: Option<std::thread::JoinHandle<()>>,
 }
 
@@ -708,8 +797,7 @@ impl Helper {
                 .iter()
                 .map(|&i| Job {
                     instance: &mut sys.instances[i] as *mut Instance,
-                    reads: sys.reads[i].as_slice() as *const [u32],
-                    cache: sys.cache[i].as_mut_slice() as *mut [f64],
+                    reads: &mut sys.reads[i] as *mut Reads,
                 })
                 .collect(),
         );
@@ -728,7 +816,6 @@ impl Helper {
             .spawn(move || {
                 let jobs = jobs;
                 let mut seen = 0;
-                let mut buf = Vec::new();
                 loop {
                     let mut spins = 0u32;
                     let g = loop {
@@ -749,25 +836,15 @@ impl Helper {
                     let mut spent = 0;
                     for job in &jobs.0 {
                         // SAFETY: see `Jobs`.
-                        let (inst, reads, cache) =
-                            unsafe { (&mut *job.instance, &*job.reads, &mut *job.cache) };
+                        let (inst, reads) = unsafe { (&mut *job.instance, &mut *job.reads) };
                         let t0 = ticks();
-                        let r = inst.do_step(t, h).and_then(|()| {
-                            buf.resize(reads.len(), 0.0);
-                            inst.get_real(reads, &mut buf)
-                        });
+                        let r = inst.do_step(t, h);
                         spent += ticks() - t0;
-                        match r {
-                            Ok(()) => reads
-                                .iter()
-                                .zip(&buf)
-                                .for_each(|(&vr, &x)| cache[vr as usize] = x),
-                            Err(e) => {
-                                if let Ok(mut slot) = s.error.lock() {
-                                    slot.get_or_insert(e);
-                                }
-                                break;
+                        if let Err(e) = r.and_then(|()| reads.get(inst)) {
+                            if let Ok(mut slot) = s.error.lock() {
+                                slot.get_or_insert(e);
                             }
+                            break;
                         }
                     }
                     s.ticks.store(spent, Ordering::Relaxed);
@@ -778,6 +855,7 @@ impl Helper {
         Ok(Helper {
             shared,
             mine,
+            theirs,
             thread: Some(thread),
         })
     }
@@ -797,5 +875,47 @@ impl Drop for System {
     fn drop(&mut self) {
         // The helper thread holds pointers into the instances: stop it first.
         self.helper = None;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The timed steps are one in TIMING_STRIDE, and as often among the steps of any short
+    /// period (the recorders' 2, 10, 100) as among the others, so the scaled doStep time is
+    /// unbiased however the per-step cost varies with the step number.
+    #[test]
+    fn timing_sample_is_uniform_over_periodic_patterns() {
+        let n = 2_000_000u64;
+        let mut s = Sampler::new();
+        let picks: Vec<bool> = (0..n).map(|_| s.next()).collect();
+        let rate = |k: u64, r: u64| {
+            let sel: Vec<bool> = (r..n)
+                .step_by(k as usize)
+                .map(|i| picks[i as usize])
+                .collect();
+            sel.iter().filter(|&&b| b).count() as f64 / sel.len() as f64
+        };
+        let p = 1.0 / TIMING_STRIDE as f64;
+        let all = rate(1, 0);
+        // Binomial standard error over n/100 draws, 5 sigma.
+        let tol = 5.0 * (p * (1.0 - p) / (n as f64 / 100.0)).sqrt();
+        assert!(
+            (all - p).abs() < 5.0 * (p * (1.0 - p) / n as f64).sqrt(),
+            "{all}"
+        );
+        for k in [2u64, 3, 7, 10, 16, 100] {
+            for r in [0, 1, k - 1] {
+                let x = rate(k, r);
+                assert!((x - p).abs() < tol, "period {k}, residue {r}: {x} vs {p}");
+            }
+        }
+        // Not periodic itself: consecutive picks are independent.
+        let both = picks.windows(2).filter(|w| w[0] && w[1]).count() as f64 / (n - 1) as f64;
+        assert!(
+            (both - p * p).abs() < 5.0 * (p * p / n as f64).sqrt(),
+            "{both}"
+        );
     }
 }
