@@ -1,7 +1,7 @@
-//! Signal analysis for the report: means, RMS, windowed RMS, level crossings, and the
+//! Signal analysis for the report: means, RMS, windowed RMS, level crossings, the
 //! amplitude spectrum at chosen frequencies (a DFT bin evaluated directly, with a Hann
-//! window), used to find the supply frequency and to test for peaks at the mesh frequency
-//! and the 5th and 7th harmonics.
+//! window) to find the supply frequency, and Welch's averaged spectrum to test for lines at
+//! the mesh frequency and the 5th and 7th harmonics against the noise around them.
 
 use std::f64::consts::PI;
 
@@ -73,19 +73,64 @@ pub fn dominant_frequency(x: &[f64], dt: f64, lo: f64, hi: f64, step: f64) -> f6
     lo + (k as f64 + d) * step
 }
 
-/// How far the spectrum at `f` stands above its neighbourhood: the largest amplitude within
-/// ±`tol` Hz of `f` over the median amplitude in `f` ± 15 % (outside ±2·`tol`).
-pub fn peak_ratio(x: &[f64], dt: f64, f: f64, tol: f64) -> f64 {
-    let grid = |a: f64, b: f64, n: usize| (0..=n).map(move |k| a + (b - a) * k as f64 / n as f64);
-    let top = grid(f - tol, f + tol, 20)
-        .map(|g| amplitude(x, dt, g))
-        .fold(0.0, f64::max);
-    let mut around: Vec<f64> = grid(0.85 * f, 1.15 * f, 120)
-        .filter(|g| (g - f).abs() > 2.0 * tol)
-        .map(|g| amplitude(x, dt, g))
+/// Welch's averaged amplitude spectrum of uniformly sampled `x` (step `dt`): Hann-windowed
+/// segments of `seg` samples overlapping by half, power averaged over the segments, scaled
+/// so that a sinusoid of amplitude A at a bin's frequency reads A. Returns the bin spacing
+/// (Hz) and the amplitudes from 0 Hz up to the Nyquist frequency.
+pub fn welch(x: &[f64], dt: f64, seg: usize) -> (f64, Vec<f64>) {
+    let seg = seg.clamp(2, x.len().max(2));
+    let w: Vec<f64> = (0..seg)
+        .map(|k| 0.5 - 0.5 * (2.0 * PI * k as f64 / seg as f64).cos())
         .collect();
+    let wsum: f64 = w.iter().sum();
+    let fft = rustfft::FftPlanner::new().plan_fft_forward(seg);
+    let mut power = vec![0.0; seg / 2 + 1];
+    let mut buf = vec![rustfft::num_complex::Complex::new(0.0, 0.0); seg];
+    let mut count = 0;
+    let mut start = 0;
+    while start + seg <= x.len() {
+        let part = &x[start..start + seg];
+        let m = mean(part);
+        for ((b, &v), &wk) in buf.iter_mut().zip(part).zip(&w) {
+            *b = rustfft::num_complex::Complex::new(wk * (v - m), 0.0);
+        }
+        fft.process(&mut buf);
+        for (p, b) in power.iter_mut().zip(&buf) {
+            *p += b.norm_sqr();
+        }
+        count += 1;
+        start += seg / 2;
+    }
+    let amps = power
+        .iter()
+        .map(|p| 2.0 * (p / count.max(1) as f64).sqrt() / wsum)
+        .collect();
+    (1.0 / (seg as f64 * dt), amps)
+}
+
+/// How far the spectrum at `f` stands above its neighbourhood, as a detector that noise
+/// alone cannot pass: on the Welch spectrum of 1 s segments (1 Hz bins, averaged so that
+/// the noise floor is steady), the largest amplitude within ±`tol` Hz of `f`, over the
+/// median of the same statistic (the largest in a ±`tol` window) on the windows tiling
+/// `f` ± 15 % outside ±2·`tol`. Noise of any level gives about 1; a line gives its
+/// amplitude over the floor.
+pub fn peak_ratio(x: &[f64], dt: f64, f: f64, tol: f64) -> f64 {
+    let (df, amps) = welch(x, dt, (1.0 / dt).round() as usize);
+    let largest = |c: f64| {
+        let lo = ((c - tol) / df).ceil().max(0.0) as usize;
+        let hi = (((c + tol) / df).floor() as usize).min(amps.len() - 1);
+        amps[lo..=hi.max(lo)].iter().cloned().fold(0.0, f64::max)
+    };
+    let step = 2.0 * tol + df;
+    let mut around = Vec::new();
+    let mut k = 2.0;
+    while k * step + tol <= 0.15 * f {
+        around.push(largest(f - k * step));
+        around.push(largest(f + k * step));
+        k += 1.0;
+    }
     around.sort_by(f64::total_cmp);
-    top / around[around.len() / 2].max(f64::MIN_POSITIVE)
+    largest(f) / around.get(around.len() / 2).copied().unwrap_or(0.0).max(f64::MIN_POSITIVE)
 }
 
 #[cfg(test)]
@@ -121,6 +166,62 @@ mod tests {
             peak_ratio(&x, dt, 7.0 * 48.7, 1.0) < 3.0,
             "no 7th harmonic in this signal"
         );
+    }
+
+    /// Gaussian white noise of unit variance (xorshift64 and Box–Muller: reproducible).
+    fn noise(n: usize, seed: u64) -> Vec<f64> {
+        let mut s = seed;
+        let mut uniform = || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        };
+        (0..n)
+            .map(|_| {
+                let (u, v) = (uniform().max(1e-300), uniform());
+                (-2.0 * u.ln()).sqrt() * (2.0 * PI * v).cos()
+            })
+            .collect()
+    }
+
+    #[test]
+    fn welch_reads_a_tone_and_the_white_noise_floor() {
+        let (dt, n) = (2e-4, 50_000);
+        let x: Vec<f64> = signal(&[(0.5, 700.0)], dt, n)
+            .iter()
+            .zip(noise(n, 7))
+            .map(|(a, b)| a + b)
+            .collect();
+        let (df, amps) = welch(&x, dt, 5000);
+        assert!((df - 1.0).abs() < 1e-12);
+        assert!((amps[700] - 0.5).abs() < 0.05, "{}", amps[700]);
+        // White noise of variance 1: E|X|^2 = sum w^2 = 3N/8 and sum w = N/2 give a mean
+        // power 4 * (3N/8) / (N/2)^2 = 6/N per bin.
+        let floor = (amps[300..600].iter().map(|a| a * a).sum::<f64>() / 300.0).sqrt();
+        let expected = (6.0 / 5000.0f64).sqrt();
+        assert!((floor / expected - 1.0).abs() < 0.05, "{floor} vs {expected}");
+    }
+
+    #[test]
+    fn peak_ratio_finds_lines_and_not_noise() {
+        let (dt, n) = (2e-4, 50_000);
+        let with = |tones: &[(f64, f64)], seed| -> Vec<f64> {
+            signal(tones, dt, n)
+                .iter()
+                .zip(noise(n, seed))
+                .map(|(a, b)| a + b)
+                .collect()
+        };
+        // Noise alone: about 1 at any frequency and for any noise level.
+        for (seed, f, tol) in [(1, 706.0, 2.0), (2, 244.0, 1.0), (3, 342.0, 1.0), (4, 1100.0, 2.0)] {
+            let r = peak_ratio(&with(&[], seed), dt, f, tol);
+            assert!((0.6..1.6).contains(&r), "noise at {f} Hz: {r}");
+        }
+        // A line 10x the bin's noise floor (0.035) stands out; one at the floor does not.
+        assert!(peak_ratio(&with(&[(0.35, 706.3)], 5), dt, 706.0, 2.0) > 5.0);
+        let r = peak_ratio(&with(&[(0.03, 706.3)], 6), dt, 706.0, 2.0);
+        assert!(r < 2.0, "{r}");
     }
 
     #[test]
