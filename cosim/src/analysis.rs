@@ -108,13 +108,13 @@ pub fn welch(x: &[f64], dt: f64, seg: usize) -> (f64, Vec<f64>) {
     (1.0 / (seg as f64 * dt), amps)
 }
 
-/// How far the spectrum at `f` stands above its neighbourhood, as a detector that noise
-/// alone cannot pass: on the Welch spectrum of 1 s segments (1 Hz bins, averaged so that
-/// the noise floor is steady), the largest amplitude within ±`tol` Hz of `f`, over the
-/// median of the same statistic (the largest in a ±`tol` window) on the windows tiling
-/// `f` ± 15 % outside ±2·`tol`. Noise of any level gives about 1; a line gives its
-/// amplitude over the floor.
-pub fn peak_ratio(x: &[f64], dt: f64, f: f64, tol: f64) -> f64 {
+/// A spectral line at `f` and how far it stands above its neighbourhood, as a detector
+/// that noise alone cannot pass: on the Welch spectrum of 1 s segments (1 Hz bins, averaged
+/// so that the noise floor is steady), the largest amplitude within ±`tol` Hz of `f`, and
+/// its ratio to the median of the same statistic (the largest in a ±`tol` window) on the
+/// windows tiling `f` ± 15 % outside ±2·`tol`. Noise of any level gives a ratio of about 1;
+/// a line gives its amplitude over the floor. Returns (amplitude, ratio).
+pub fn line(x: &[f64], dt: f64, f: f64, tol: f64) -> (f64, f64) {
     let (df, amps) = welch(x, dt, (1.0 / dt).round() as usize);
     let largest = |c: f64| {
         let lo = ((c - tol) / df).ceil().max(0.0) as usize;
@@ -130,7 +130,14 @@ pub fn peak_ratio(x: &[f64], dt: f64, f: f64, tol: f64) -> f64 {
         k += 1.0;
     }
     around.sort_by(f64::total_cmp);
-    largest(f) / around.get(around.len() / 2).copied().unwrap_or(0.0).max(f64::MIN_POSITIVE)
+    let floor = around.get(around.len() / 2).copied().unwrap_or(0.0);
+    let top = largest(f);
+    (top, top / floor.max(f64::MIN_POSITIVE))
+}
+
+/// The ratio of [`line`].
+pub fn peak_ratio(x: &[f64], dt: f64, f: f64, tol: f64) -> f64 {
+    line(x, dt, f, tol).1
 }
 
 #[cfg(test)]
@@ -200,7 +207,10 @@ mod tests {
         // power 4 * (3N/8) / (N/2)^2 = 6/N per bin.
         let floor = (amps[300..600].iter().map(|a| a * a).sum::<f64>() / 300.0).sqrt();
         let expected = (6.0 / 5000.0f64).sqrt();
-        assert!((floor / expected - 1.0).abs() < 0.05, "{floor} vs {expected}");
+        assert!(
+            (floor / expected - 1.0).abs() < 0.05,
+            "{floor} vs {expected}"
+        );
     }
 
     #[test]
@@ -214,12 +224,18 @@ mod tests {
                 .collect()
         };
         // Noise alone: about 1 at any frequency and for any noise level.
-        for (seed, f, tol) in [(1, 706.0, 2.0), (2, 244.0, 1.0), (3, 342.0, 1.0), (4, 1100.0, 2.0)] {
+        for (seed, f, tol) in [
+            (1, 706.0, 2.0),
+            (2, 244.0, 1.0),
+            (3, 342.0, 1.0),
+            (4, 1100.0, 2.0),
+        ] {
             let r = peak_ratio(&with(&[], seed), dt, f, tol);
             assert!((0.6..1.6).contains(&r), "noise at {f} Hz: {r}");
         }
         // A line 10x the bin's noise floor (0.035) stands out; one at the floor does not.
-        assert!(peak_ratio(&with(&[(0.35, 706.3)], 5), dt, 706.0, 2.0) > 5.0);
+        let (amp, ratio) = line(&with(&[(0.35, 706.3)], 5), dt, 706.0, 2.0);
+        assert!(ratio > 5.0 && (amp - 0.35).abs() < 0.06, "{amp} {ratio}");
         let r = peak_ratio(&with(&[(0.03, 706.3)], 6), dt, 706.0, 2.0);
         assert!(r < 2.0, "{r}");
     }

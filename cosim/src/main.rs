@@ -1,4 +1,5 @@
-//! `cosim info FMU`, `cosim simulate SCENARIO --output-dir DIR` and `cosim report DIR`.
+//! `cosim info FMU`, `cosim simulate SCENARIO --output-dir DIR`, `cosim report DIR`,
+//! `cosim convergence …`, `cosim ssp …` and `cosim lines CSV --from T F…`.
 
 use cosim::error::Error;
 use cosim::fmu::Fmu;
@@ -144,6 +145,43 @@ fn report(dir: &Path) -> Result<(), Error> {
     Ok(())
 }
 
+/// Spectral lines in every column of a recording from `from` seconds on: the Welch
+/// amplitude at each frequency (±2 Hz) and its ratio to the noise around it
+/// ([`cosim::analysis::line`]).
+fn lines(csv: &Path, from: &str, freqs: &[String]) -> Result<(), Error> {
+    let bad = |what: &str, x: &str| Error::Io(format!("{what} '{x}' is not a number"));
+    let from: f64 = from.parse().map_err(|_| bad("--from", from))?;
+    let freqs = freqs
+        .iter()
+        .map(|f| f.parse::<f64>().map_err(|_| bad("frequency", f)))
+        .collect::<Result<Vec<f64>, Error>>()?;
+    let table = cosim::report::Table::read(csv)?;
+    let t = table.col("time")?;
+    let range = cosim::analysis::window(t, from, f64::INFINITY);
+    if range.len() < 4 || t.len() < 2 {
+        return Err(Error::Io(format!(
+            "{}: too few samples after t = {from} s",
+            csv.display()
+        )));
+    }
+    let dt = (t[range.end - 1] - t[range.start]) / (range.len() - 1) as f64;
+    println!("amplitude (in the column's unit) and ratio to the noise around, at each frequency");
+    print!("{:<24}", "column");
+    for f in &freqs {
+        print!("{:>22}", format!("{f} Hz"));
+    }
+    println!();
+    for (name, x) in table.columns.iter().filter(|(n, _)| *n != "time") {
+        print!("{name:<24}");
+        for &f in &freqs {
+            let (a, r) = cosim::analysis::line(&x[range.clone()], dt, f, 2.0);
+            print!("{:>22}", format!("{a:.3e} {r:6.2}x"));
+        }
+        println!();
+    }
+    Ok(())
+}
+
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let result = match args.first().map(String::as_str) {
@@ -158,9 +196,12 @@ fn main() -> ExitCode {
         {
             convergence(Path::new(&args[1]), &PathBuf::from(&args[3]), &args[5])
         }
+        Some("lines") if args.len() >= 5 && args[2] == "--from" => {
+            lines(Path::new(&args[1]), &args[3], &args[4..])
+        }
         _ => {
             eprintln!(
-                "usage: cosim info FMU\n       cosim simulate SCENARIO --output-dir DIR\n       cosim report DIR   (the paper cycle's figures and report.md from its recording)"
+                "usage: cosim info FMU\n       cosim simulate SCENARIO --output-dir DIR\n       cosim report DIR   (the paper cycle's figures and report.md from its recording)\n       cosim convergence SCENARIO --output-dir DIR --variable INSTANCE.VARIABLE\n       cosim ssp SCENARIO OUT.ssp\n       cosim lines CSV --from SECONDS FREQUENCY...   (spectral lines: Welch amplitude and ratio to the noise around)"
             );
             return ExitCode::from(2);
         }

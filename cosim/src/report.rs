@@ -358,6 +358,13 @@ pub fn paper_cycle(dir: &Path) -> Result<String> {
         if brake_above { "yes" } else { "no" },
         if brake_above { "yes" } else { "**no**" }
     );
+    let sidebands =
+        peak_ratio(spec, dt, mesh_f - f1_100, 2.0).max(peak_ratio(spec, dt, mesh_f + f1_100, 2.0));
+    let _ = writeln!(
+        md,
+        "\n## The gear-mesh line\n\nThe line test compares the Welch-averaged spectrum (1 s segments) at the frequency with the same statistic around it, so noise alone reads about 1×. At 100 km/h the stator current shows {:.1}× at f_c = {mesh_f:.1} Hz and {sidebands:.1}× at the larger of the sidebands f_c ± f₁ (where a torque ripple at f_c appears in a phase current). The car's mesh-force ripple at f_c is small (a helical pair with a large total contact ratio), the rotor inertia filters it further, and what reaches the speed PI moves the torque reference by far less than the DTC's hysteresis band, so the line stays below the inverter's switching noise: the paper's visible mesh line is not reproduced by this model (README, Deviations).",
+        peak_ratio(spec, dt, mesh_f, 2.0)
+    );
     let _ = writeln!(md, "\n## Grid power, Eq. (12)\n");
     let _ = writeln!(
         md,
