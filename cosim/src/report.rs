@@ -57,7 +57,7 @@ struct Row {
     paper: &'static str,
     ours: String,
     band: String,
-    ok: Option<bool>,
+    ok: bool,
 }
 
 fn row(
@@ -73,7 +73,7 @@ fn row(
         paper,
         ours: format!("{ours:.1} {unit}"),
         band: format!("{lo:.1} … {hi:.1} {unit}"),
-        ok: Some(ours >= lo && ours <= hi),
+        ok: ours >= lo && ours <= hi,
     }
 }
 
@@ -338,11 +338,7 @@ pub fn paper_cycle(dir: &Path) -> Result<String> {
         "| quantity | paper | ours | band | within |\n|---|---|---|---|---|"
     );
     for r in &rows {
-        let ok = match r.ok {
-            Some(true) => "yes",
-            Some(false) => "**no**",
-            None => "",
-        };
+        let ok = if r.ok { "yes" } else { "**no**" };
         let _ = writeln!(
             md,
             "| {} | {} | {} | {} | {ok} |",
@@ -385,7 +381,7 @@ pub fn paper_cycle(dir: &Path) -> Result<String> {
         sim / wall,
         100.0 * (1.0 - fmus / wall)
     );
-    let within = rows.iter().filter(|r| r.ok == Some(true)).count();
+    let within = rows.iter().filter(|r| r.ok).count();
     let _ = writeln!(
         md,
         "\n{within} of {} quantities within their band.",
