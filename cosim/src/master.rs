@@ -30,8 +30,8 @@ pub struct Var {
 struct Recorder {
     file: crate::csv::CsvWriter,
     every: u64,
-    /// Steps until the next sample.
-    countdown: u64,
+    /// The step of the next sample.
+    next: u64,
     /// Cache slot of each column after the time.
     slots: Vec<usize>,
     /// The recorded variables grouped by instance, read when this recorder samples.
@@ -129,6 +129,8 @@ pub struct System {
     helper: Option<Helper>,
     /// Jacobi calibration: doStep ticks per instance over the first steps.
     cost: Vec<u64>,
+    /// Ticks that a timing of nothing reads (subtracted from each doStep timing).
+    timer: u64,
     jacobi_steps: u64,
 }
 
@@ -185,6 +187,7 @@ impl System {
             inputs: vec![Inputs::default(); instances.len()],
             helper: None,
             cost: vec![0; instances.len()],
+            timer: timer_cost(),
             jacobi_steps: 0,
             instances,
             scenario,
@@ -383,7 +386,7 @@ impl System {
             recorders.push(Recorder {
                 file,
                 every: every as u64,
-                countdown: every as u64,
+                next: 0,
                 slots,
                 fetch,
             });
@@ -434,7 +437,8 @@ impl System {
                 self.apply(sets)?;
                 summary.phases.push((p.name.clone(), 0.0));
             }
-            self.record(&mut recorders, 0, 0.0)?;
+            // The step at which some recorder samples next.
+            let mut next_record = self.record(&mut recorders, 0, 0.0)?;
             loop {
                 let t = step as f64 * h;
                 if let Some((p, until, _)) = phases.get(phase) {
@@ -486,7 +490,9 @@ impl System {
                     progress.show(step as f64 * h, stop_time, started.elapsed().as_secs_f64());
                 }
                 summary.simulated = step as f64 * h;
-                self.record(&mut recorders, step, step as f64 * h)?;
+                if step == next_record {
+                    next_record = self.record(&mut recorders, step, step as f64 * h)?;
+                }
             }
             Ok(())
         })();
@@ -528,7 +534,7 @@ impl System {
                 result = Err(e);
                 break;
             }
-            own += ticks() - t0;
+            own += (ticks() - t0).saturating_sub(self.timer);
             if let Err(e) = self.refresh(i) {
                 result = Err(e);
                 break;
@@ -554,17 +560,14 @@ impl System {
         Ok(own.max(helper.shared.ticks.load(Ordering::Relaxed)))
     }
 
-    /// Samples the recorders due at `step` (called for every step in order, from 0).
-    fn record(&mut self, recorders: &mut [Recorder], step: u64, t: f64) -> Result<()> {
+    /// Samples the recorders due at `step`; returns the step at which one is due next
+    /// (`u64::MAX` without recorders).
+    fn record(&mut self, recorders: &mut [Recorder], step: u64, t: f64) -> Result<u64> {
         for r in recorders.iter_mut() {
-            // A countdown instead of `step % every` (an integer division every step).
-            if step != 0 {
-                r.countdown -= 1;
-                if r.countdown > 0 {
-                    continue;
-                }
+            if r.next != step {
+                continue;
             }
-            r.countdown = r.every;
+            r.next = step + r.every;
             for (inst, reads) in &mut r.fetch {
                 reads.fetch(&mut self.instances[*inst], &mut self.cache)?;
             }
@@ -572,7 +575,7 @@ impl System {
             r.file
                 .row(std::iter::once(t).chain(r.slots.iter().map(|&s| cache[s])))?;
         }
-        Ok(())
+        Ok(recorders.iter().map(|r| r.next).min().unwrap_or(u64::MAX))
     }
 
     fn apply(&mut self, sets: &[(Var, f64)]) -> Result<()> {
@@ -594,7 +597,7 @@ impl System {
                     if time {
                         let t0 = ticks();
                         let r = self.instances[i].do_step(t, h);
-                        in_do_step += ticks() - t0;
+                        in_do_step += (ticks() - t0).saturating_sub(self.timer);
                         r?;
                     } else {
                         self.instances[i].do_step(t, h)?;
@@ -626,7 +629,7 @@ impl System {
                         for i in 0..self.instances.len() {
                             let t0 = ticks();
                             self.instances[i].do_step(t, h)?;
-                            let dt = ticks() - t0;
+                            let dt = (ticks() - t0).saturating_sub(self.timer);
                             self.cost[i] += dt;
                             in_do_step += dt;
                         }
@@ -727,6 +730,18 @@ fn ticks() -> u64 {
     }
 }
 
+/// What [`ticks`] reads around nothing: the smallest of many empty timings, the part of
+/// the timer's own cost that lands inside every timed interval.
+fn timer_cost() -> u64 {
+    (0..1000)
+        .map(|_| {
+            let t0 = ticks();
+            ticks() - t0
+        })
+        .min()
+        .unwrap_or(0)
+}
+
 /// Busy-waits, yielding the core now and then in case the machine has fewer free cores
 /// than spinning threads.
 #[inline]
@@ -811,6 +826,7 @@ impl Helper {
             error: std::sync::Mutex::new(None),
         });
         let s = shared.clone();
+        let timer = sys.timer;
         let thread = std::thread::Builder::new()
             .name("cosim-jacobi".into())
             .spawn(move || {
@@ -839,7 +855,7 @@ impl Helper {
                         let (inst, reads) = unsafe { (&mut *job.instance, &mut *job.reads) };
                         let t0 = ticks();
                         let r = inst.do_step(t, h);
-                        spent += ticks() - t0;
+                        spent += (ticks() - t0).saturating_sub(timer);
                         if let Err(e) = r.and_then(|()| reads.get(inst)) {
                             if let Ok(mut slot) = s.error.lock() {
                                 slot.get_or_insert(e);
