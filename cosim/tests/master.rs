@@ -244,7 +244,14 @@ fn short_traction_run_follows_newton_and_shares_the_load() {
          [[record]]\nfile = \"r.csv\"\ninterval = 1e-3\nvariables = [\"car.v\", \"motor1.T_e_avg\", \"motor2.T_e_avg\", \"motor3.T_e_avg\", \"motor4.T_e_avg\", \"car.F_res\"]\n"
     );
     let p = scenario(dir, &body, &coupling());
-    run(&p, dir).unwrap();
+    let sum = run(&p, dir).unwrap();
+    // The sampled doStep time, scaled to all steps, is most of the wall time and not more.
+    assert!(
+        sum.in_fmus > 0.5 * sum.wall && sum.in_fmus < sum.wall,
+        "in FMUs {} s of {} s",
+        sum.in_fmus,
+        sum.wall
+    );
     let (head, rows) = csv(&dir.join("r.csv"));
     assert_eq!(head[0], "time");
     let window: Vec<&Vec<f64>> = rows.iter().filter(|r| r[0] > 0.5).collect();
