@@ -528,14 +528,20 @@ impl System {
         helper.shared.generation.store(g, Ordering::Release);
         let mut own = 0u64;
         let mut result = Ok(());
+        // While the helper works, its instances and read lists are reached only through its
+        // pointers: this thread takes its own through pointers too, never through a
+        // reference to a whole vector.
+        let (instances, reads) = (self.instances.as_mut_ptr(), self.reads.as_mut_ptr());
         for &i in &helper.mine {
+            // SAFETY: `mine` and the helper's instances are disjoint, and `i` is in bounds.
+            let (inst, reads) = unsafe { (&mut *instances.add(i), &mut *reads.add(i)) };
             let t0 = ticks();
-            if let Err(e) = self.instances[i].do_step(t, h) {
+            if let Err(e) = inst.do_step(t, h) {
                 result = Err(e);
                 break;
             }
             own += (ticks() - t0).saturating_sub(self.timer);
-            if let Err(e) = self.refresh(i) {
+            if let Err(e) = reads.fetch(inst, &mut self.cache) {
                 result = Err(e);
                 break;
             }
@@ -811,8 +817,10 @@ impl Helper {
             theirs
                 .iter()
                 .map(|&i| Job {
-                    instance: &mut sys.instances[i] as *mut Instance,
-                    reads: &mut sys.reads[i] as *mut Reads,
+                    // SAFETY: `i` is in bounds; pointers from `as_mut_ptr`, not from a
+                    // reference, stay valid while this thread uses other elements.
+                    instance: unsafe { sys.instances.as_mut_ptr().add(i) },
+                    reads: unsafe { sys.reads.as_mut_ptr().add(i) },
                 })
                 .collect(),
         );
