@@ -247,18 +247,21 @@ fn spectrogram(
         }))
         .map_err(perr)?;
     }
+    // Dashed and thin, so that the spectrum's own line shows between the dashes.
     for (label, ts, fs, color) in lines {
         let color = *color;
-        c.draw_series(LineSeries::new(
+        c.draw_series(DashedLineSeries::new(
             ts.iter()
                 .zip(fs)
                 .filter(|(_, f)| **f < f_max)
                 .map(|(&t, &f)| (t, f)),
-            color.stroke_width(2),
+            6,
+            6,
+            color.stroke_width(1),
         ))
         .map_err(perr)?
         .label(*label)
-        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], color));
+        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], color.stroke_width(2)));
     }
     legend(&mut c)?;
     root.present().map_err(perr)?;
@@ -411,7 +414,17 @@ pub fn paper_cycle(dir: &Path) -> Result<Vec<PathBuf>> {
                     .collect::<Vec<f64>>()
             };
             let tau = std::f64::consts::TAU;
-            let f1 = pick(f_s, 1.0);
+            // The supply frequency and its harmonics smoothed over five blocks (≈ 2.5 s).
+            let smooth = |x: Vec<f64>| -> Vec<f64> {
+                (0..x.len())
+                    .map(|k| {
+                        let r = &x[k.saturating_sub(2)..(k + 3).min(x.len())];
+                        r.iter().sum::<f64>() / r.len() as f64
+                    })
+                    .collect()
+            };
+            let f1 = smooth(pick(f_s, 1.0));
+            let harmonic = |n: f64| f1.iter().map(|f| n * f).collect::<Vec<f64>>();
             for (i, ph) in ["a", "b", "c"].iter().enumerate() {
                 let (times, frames) = stft(tc, cols[i], n, n / 2, dt, 800.0);
                 let p = dir.join(format!("fig{}_stator_{ph}_stft.png", 12 + i));
@@ -429,8 +442,8 @@ pub fn paper_cycle(dir: &Path) -> Result<Vec<PathBuf>> {
                         pick(omega, 29.0 / tau),
                         RGBColor(255, 0, 0),
                     ),
-                    ("5 f1", &ts[..], pick(f_s, 5.0), RGBColor(0, 255, 255)),
-                    ("7 f1", &ts[..], pick(f_s, 7.0), RGBColor(255, 255, 0)),
+                    ("5 f1", &ts[..], harmonic(5.0), RGBColor(0, 255, 255)),
+                    ("7 f1", &ts[..], harmonic(7.0), RGBColor(255, 255, 0)),
                 ];
                 spectrogram(
                     &p,
