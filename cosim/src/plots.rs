@@ -42,7 +42,8 @@ pub struct Series<'a> {
     pub color: RGBColor,
 }
 
-/// Min/max envelope of `y` over `t` in [t0, t1] on `bins` columns.
+/// Min/max envelope of `y` over `t` in [t0, t1] on `bins` columns. Each column also takes
+/// the previous column's last sample, so that a steep curve is drawn without gaps.
 fn envelope(t: &[f64], y: &[f64], t0: f64, t1: f64, bins: usize) -> Vec<(f64, f64, f64)> {
     let r = window(t, t0, t1);
     let (t, y) = (&t[r.clone()], &y[r]);
@@ -56,8 +57,8 @@ fn envelope(t: &[f64], y: &[f64], t0: f64, t1: f64, bins: usize) -> Vec<(f64, f6
                 (b as f64 * per) as usize,
                 (((b + 1) as f64 * per) as usize).min(t.len()),
             );
-            let s = &y[a..z];
-            (!s.is_empty()).then(|| {
+            let s = &y[a.saturating_sub(1)..z];
+            (z > a).then(|| {
                 (
                     t[a],
                     s.iter().cloned().fold(f64::MAX, f64::min),
@@ -109,23 +110,15 @@ pub fn panel(
         .map_err(perr)?;
     for (s, e) in series.iter().zip(&envs) {
         let color = s.color;
-        if e.iter().all(|(_, a, b)| a == b) {
-            c.draw_series(LineSeries::new(
-                e.iter().map(|&(t, y, _)| (t, y)),
-                color.stroke_width(1),
-            ))
-            .map_err(perr)?
-            .label(s.label)
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], color));
-        } else {
-            c.draw_series(
-                e.iter()
-                    .map(|&(t, a, b)| PathElement::new(vec![(t, a), (t, b)], color.mix(0.8))),
-            )
-            .map_err(perr)?
-            .label(s.label)
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], color));
-        }
+        // One path through each column's minimum and maximum: a band where the signal
+        // oscillates within a column, a continuous line where it does not.
+        c.draw_series(LineSeries::new(
+            e.iter().flat_map(|&(t, a, b)| [(t, a), (t, b)]),
+            color.stroke_width(1),
+        ))
+        .map_err(perr)?
+        .label(s.label)
+        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], color));
     }
     legend(&mut c)
 }
@@ -522,6 +515,21 @@ mod tests {
         let bytes = std::fs::read(&path).unwrap();
         assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
         std::fs::remove_file(&path).ok();
+    }
+
+    #[test]
+    fn envelope_of_a_steep_ramp_has_no_gaps() {
+        let t: Vec<f64> = (0..100_000).map(|k| k as f64 * 1e-3).collect();
+        let y: Vec<f64> = t.iter().map(|&s| 3.0 * s).collect();
+        let e = envelope(&t, &y, 0.0, 100.0, 1000);
+        assert_eq!(e.len(), 1000);
+        for w in e.windows(2) {
+            assert!(
+                w[1].1 <= w[0].2,
+                "column starts above the previous one's top: {w:?}"
+            );
+        }
+        assert_eq!((e[0].1, e[999].2), (0.0, y[99_999]));
     }
 
     #[test]
