@@ -135,7 +135,7 @@ pub fn line(x: &[f64], dt: f64, f: f64, tol: f64) -> (f64, f64) {
     (top, top / floor.max(f64::MIN_POSITIVE))
 }
 
-/// The ratio of [`line`].
+/// The ratio of [`line()`].
 pub fn peak_ratio(x: &[f64], dt: f64, f: f64, tol: f64) -> f64 {
     line(x, dt, f, tol).1
 }

@@ -37,7 +37,7 @@ pub fn check_model_files<M: Model>(dir: &Path, equations_html: &str) -> Result<(
     )
 }
 
-/// Every parameter's description carries a source tag ([P], [S], [M] or [E]).
+/// Every parameter's description carries a source tag (\[P\], \[S\], \[M\] or \[E\]).
 pub fn check_parameter_sources<M: Model>() -> Result<(), String> {
     for (_, v) in all_variables::<M>() {
         if v.causality == Causality::Parameter

@@ -1,7 +1,7 @@
 //! The one declaration of every TractionMotor variable. Value references are the positions
 //! in these tables; the model description, documentation and GUID are generated from them.
-//! Source tags (parameters.md): [P] the paper, [S] a published source, [M] commonly quoted,
-//! [E] engineering estimate or derived.
+//! Source tags (parameters.md): \[P\] the paper, \[S\] a published source, \[M\] commonly quoted,
+//! \[E\] engineering estimate or derived.
 
 use fmi2::Variable as V;
 

@@ -1,6 +1,6 @@
 //! The one declaration of every MotorCar variable (generated once from the lists in the
 //! issue and parameters.md; edit here). Value references are positions in these tables.
-//! Source tags: [P] paper, [S] published source, [M] commonly quoted, [E] estimate/derived.
+//! Source tags: \[P\] paper, \[S\] published source, \[M\] commonly quoted, \[E\] estimate/derived.
 
 use fmi2::Variable as V;
 
