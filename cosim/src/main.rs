@@ -45,8 +45,30 @@ fn info(path: &Path) -> Result<(), Error> {
     Ok(())
 }
 
-fn simulate(scenario: &Path, out: &Path) -> Result<(), Error> {
-    let s = Scenario::load(scenario)?;
+/// `cosim simulate SCENARIO --output-dir DIR [--stop-time T] [--set inst.par=value]…`.
+fn simulate(scenario: &Path, out: &Path, options: &[String]) -> Result<(), Error> {
+    let mut s = Scenario::load(scenario)?;
+    let usage = |m: String| Error::Scenario {
+        path: scenario.display().to_string(),
+        message: m,
+    };
+    let mut rest = options.iter();
+    while let Some(option) = rest.next() {
+        let value = rest
+            .next()
+            .ok_or_else(|| usage(format!("{option} needs a value")))?;
+        match option.as_str() {
+            "--stop-time" => {
+                s.simulation.stop_time = value
+                    .parse()
+                    .ok()
+                    .filter(|t: &f64| t.is_finite() && *t > 0.0)
+                    .ok_or_else(|| usage(format!("--stop-time '{value}' must be a time > 0")))?;
+            }
+            "--set" => s.set_parameter(value).map_err(usage)?,
+            _ => return Err(usage(format!("unknown option '{option}'"))),
+        }
+    }
     let mut sys = System::build(s, scenario)?;
     // SAFETY: installing a signal handler that only stores to an atomic.
     unsafe { libc::signal(libc::SIGINT, on_sigint as *const () as libc::sighandler_t) };
@@ -186,8 +208,8 @@ fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let result = match args.first().map(String::as_str) {
         Some("info") if args.len() == 2 => info(Path::new(&args[1])),
-        Some("simulate") if args.len() == 4 && args[2] == "--output-dir" => {
-            simulate(Path::new(&args[1]), &PathBuf::from(&args[3]))
+        Some("simulate") if args.len() >= 4 && args[2] == "--output-dir" => {
+            simulate(Path::new(&args[1]), &PathBuf::from(&args[3]), &args[4..])
         }
         Some("report") if args.len() == 2 => report(Path::new(&args[1])),
         Some("ssp") if args.len() == 3 => ssp(Path::new(&args[1]), Path::new(&args[2])),
@@ -201,7 +223,7 @@ fn main() -> ExitCode {
         }
         _ => {
             eprintln!(
-                "usage: cosim info FMU\n       cosim simulate SCENARIO --output-dir DIR\n       cosim report DIR   (the paper cycle's figures and report.md from its recording)\n       cosim convergence SCENARIO --output-dir DIR --variable INSTANCE.VARIABLE\n       cosim ssp SCENARIO OUT.ssp\n       cosim lines CSV --from SECONDS FREQUENCY...   (spectral lines: Welch amplitude and ratio to the noise around)"
+                "usage: cosim info FMU\n       cosim simulate SCENARIO --output-dir DIR [--stop-time SECONDS] [--set INSTANCE.PARAMETER=VALUE]...\n       cosim report DIR   (the paper cycle's figures and report.md from its recording)\n       cosim convergence SCENARIO --output-dir DIR --variable INSTANCE.VARIABLE\n       cosim ssp SCENARIO OUT.ssp\n       cosim lines CSV --from SECONDS FREQUENCY...   (spectral lines: Welch amplitude and ratio to the noise around)"
             );
             return ExitCode::from(2);
         }

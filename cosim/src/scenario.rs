@@ -103,6 +103,12 @@ impl Scenario {
                 s.simulation.step
             )));
         }
+        if !(s.simulation.stop_time > 0.0 && s.simulation.stop_time.is_finite()) {
+            return Err(err(format!(
+                "simulation.stop_time = {} must be > 0",
+                s.simulation.stop_time
+            )));
+        }
         for ph in &s.phases {
             if ph.duration.is_none() && ph.until.is_none() {
                 return Err(err(format!(
@@ -112,6 +118,28 @@ impl Scenario {
             }
         }
         Ok(s)
+    }
+}
+
+impl Scenario {
+    /// A command-line override `instance.parameter=value`: the value is read as TOML
+    /// (`35100.0`, `1`, `true`) and replaces or adds that instance's parameter.
+    pub fn set_parameter(&mut self, assignment: &str) -> std::result::Result<(), String> {
+        let bad = || format!("--set '{assignment}' is not instance.parameter=value");
+        let (target, value) = assignment.split_once('=').ok_or_else(bad)?;
+        let (instance, name) = split_ref(target).ok_or_else(bad)?;
+        let value: toml::Value = format!("x = {}", value.trim())
+            .parse::<toml::Table>()
+            .ok()
+            .and_then(|mut t| t.remove("x"))
+            .ok_or_else(|| format!("--set '{assignment}': '{}' is not a value", value.trim()))?;
+        let spec = self
+            .instances
+            .iter_mut()
+            .find(|i| i.name == instance)
+            .ok_or_else(|| format!("--set '{assignment}': unknown instance '{instance}'"))?;
+        spec.parameters.insert(name.trim().to_string(), value);
+        Ok(())
     }
 }
 

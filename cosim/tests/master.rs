@@ -343,3 +343,50 @@ fn lines_command_finds_a_recorded_tone_and_names_a_missing_file() {
     );
     assert_eq!(stderr.lines().count(), 1, "{stderr}");
 }
+
+#[test]
+fn simulate_takes_stop_time_and_parameter_overrides_from_the_command_line() {
+    let dir = tmp("cli");
+    let dir = dir.0.as_path();
+    let body = "[simulation]\nstep = 1e-4\nstop_time = 10.0\n[[record]]\nfile = \"r.csv\"\ninterval = 1e-3\nvariables = [\"car.v\"]\n";
+    let p = scenario(dir, body, &coupling());
+    let cosim = env!("CARGO_BIN_EXE_cosim");
+    let sim = |extra: &[&str]| {
+        let mut args = vec!["simulate", p.to_str().unwrap(), "--output-dir"];
+        args.push(dir.to_str().unwrap());
+        args.extend_from_slice(extra);
+        std::process::Command::new(cosim)
+            .args(&args)
+            .output()
+            .unwrap()
+    };
+    // --stop-time shortens the run; a valid --set is applied (the car starts running).
+    let out = sim(&["--stop-time", "0.01", "--set", "car.v0=20.0"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let (_, rows) = csv(&dir.join("r.csv"));
+    assert_eq!(rows.len(), 11);
+    assert!((rows[0][1] - 20.0).abs() < 1e-9, "v(0) = {}", rows[0][1]);
+    // Each bad override: non-zero exit, one line naming the culprit.
+    for (extra, needle) in [
+        (&["--set", "car.m_c=-1.0"][..], "'m_c' = -1"),
+        (&["--set", "carx.m_c=1.0"][..], "unknown instance 'carx'"),
+        (&["--set", "car.m_c"][..], "is not instance.parameter=value"),
+        (&["--set", "car.m_c=abc"][..], "'abc' is not a value"),
+        (
+            &["--stop-time", "-1"][..],
+            "--stop-time '-1' must be a time > 0",
+        ),
+        (&["--stop-time"][..], "--stop-time needs a value"),
+        (&["--bogus", "1"][..], "unknown option '--bogus'"),
+    ] {
+        let out = sim(extra);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success(), "{extra:?} succeeded");
+        assert!(stderr.contains(needle), "{extra:?}: {stderr}");
+        assert_eq!(stderr.trim().lines().count(), 1, "{stderr}");
+    }
+}
