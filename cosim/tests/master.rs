@@ -390,3 +390,54 @@ fn simulate_takes_stop_time_and_parameter_overrides_from_the_command_line() {
         assert_eq!(stderr.trim().lines().count(), 1, "{stderr}");
     }
 }
+
+#[test]
+fn ctrl_c_stops_with_one_line_and_keeps_what_was_recorded() {
+    let dir = tmp("sigint");
+    let dir = dir.0.as_path();
+    let body = "[simulation]\nstep = 1e-4\nstop_time = 60.0\n[[record]]\nfile = \"r.csv\"\ninterval = 1e-3\nvariables = [\"car.v\", \"motor1.T_e\"]\n";
+    let p = scenario(dir, body, &coupling());
+    let child = std::process::Command::new(env!("CARGO_BIN_EXE_cosim"))
+        .args(["simulate", p.to_str().unwrap(), "--output-dir"])
+        .arg(dir)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    // The handler is installed before the run creates its CSV: wait for the file.
+    let csv_path = dir.join("r.csv");
+    for _ in 0..200 {
+        if csv_path.exists() {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
+    std::thread::sleep(std::time::Duration::from_millis(300));
+    // SAFETY: signalling our own child process.
+    assert_eq!(
+        unsafe { libc::kill(child.id() as libc::pid_t, libc::SIGINT) },
+        0
+    );
+    let out = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success(), "exit status {:?}", out.status);
+    assert_eq!(stderr.trim().lines().count(), 1, "{stderr}");
+    let t_stop: f64 = stderr
+        .split("interrupted at t = ")
+        .nth(1)
+        .and_then(|s| s.split_whitespace().next())
+        .and_then(|s| s.parse().ok())
+        .unwrap_or_else(|| panic!("{stderr}"));
+    assert!(t_stop > 0.0 && t_stop < 60.0, "{t_stop}");
+    // Every row up to the interruption is there, complete.
+    let (_, rows) = csv(&csv_path);
+    assert!(
+        rows.iter()
+            .all(|r| r.len() == 3 && r.iter().all(|x| x.is_finite()))
+    );
+    let last = rows.last().unwrap()[0];
+    assert!(
+        (t_stop - last).abs() < 1.5e-3,
+        "last row at {last} s, stopped at {t_stop} s"
+    );
+}
