@@ -113,9 +113,15 @@ pub fn welch(x: &[f64], dt: f64, seg: usize) -> (f64, Vec<f64>) {
 /// so that the noise floor is steady), the largest amplitude within ±`tol` Hz of `f`, and
 /// its ratio to the median of the same statistic (the largest in a ±`tol` window) on the
 /// windows tiling `f` ± 15 % outside ±2·`tol`. Noise of any level gives a ratio of about 1;
-/// a line gives its amplitude over the floor. Returns (amplitude, ratio).
+/// a line gives its amplitude over the floor. Returns (amplitude, ratio); NaN for a window
+/// `f` ± `tol` that is not within the spectrum (0 to the Nyquist frequency).
 pub fn line(x: &[f64], dt: f64, f: f64, tol: f64) -> (f64, f64) {
     let (df, amps) = welch(x, dt, (1.0 / dt).round() as usize);
+    let nyquist = df * (amps.len() - 1) as f64;
+    let inside = |c: f64| c - tol >= 0.0 && c + tol <= nyquist;
+    if !inside(f) {
+        return (f64::NAN, f64::NAN);
+    }
     let largest = |c: f64| {
         let lo = ((c - tol) / df).ceil().max(0.0) as usize;
         let hi = (((c + tol) / df).floor() as usize).min(amps.len() - 1);
@@ -125,8 +131,11 @@ pub fn line(x: &[f64], dt: f64, f: f64, tol: f64) -> (f64, f64) {
     let mut around = Vec::new();
     let mut k = 2.0;
     while k * step + tol <= 0.15 * f {
-        around.push(largest(f - k * step));
-        around.push(largest(f + k * step));
+        for c in [f - k * step, f + k * step] {
+            if inside(c) {
+                around.push(largest(c));
+            }
+        }
         k += 1.0;
     }
     around.sort_by(f64::total_cmp);
@@ -238,6 +247,12 @@ mod tests {
         assert!(ratio > 5.0 && (amp - 0.35).abs() < 0.06, "{amp} {ratio}");
         let r = peak_ratio(&with(&[(0.03, 706.3)], 6), dt, 706.0, 2.0);
         assert!(r < 2.0, "{r}");
+        // Beyond the Nyquist frequency (2500 Hz here) there is nothing to read.
+        let (a, r) = line(&with(&[], 8), dt, 2499.0, 2.0);
+        assert!(a.is_nan() && r.is_nan());
+        // Near it, the neighbourhood keeps to the spectrum.
+        let (a, r) = line(&with(&[(1.0, 2400.0)], 9), dt, 2400.0, 2.0);
+        assert!((a - 1.0).abs() < 0.1 && r > 10.0, "{a} {r}");
     }
 
     #[test]

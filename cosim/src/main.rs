@@ -187,6 +187,12 @@ fn lines(csv: &Path, from: &str, freqs: &[String]) -> Result<(), Error> {
         )));
     }
     let dt = (t[range.end - 1] - t[range.start]) / (range.len() - 1) as f64;
+    if let Some(f) = freqs.iter().find(|&&f| !(f >= 2.0 && f + 2.0 <= 0.5 / dt)) {
+        return Err(Error::Io(format!(
+            "frequency {f} Hz is outside 2 Hz … {} Hz (the recording's Nyquist frequency less the ±2 Hz window)",
+            0.5 / dt - 2.0
+        )));
+    }
     println!("amplitude (in the column's unit) and ratio to the noise around, at each frequency");
     print!("{:<24}", "column");
     for f in &freqs {
