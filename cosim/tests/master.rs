@@ -104,7 +104,6 @@ fn imports_our_fmus_like_any_tool() {
 #[test]
 fn bad_input_names_the_culprit() {
     let dir = tmp("bad");
-    let dir = dir.0.as_path();
     let missing = Fmu::load(Path::new("/nonexistent/X.fmu"))
         .err()
         .unwrap()
@@ -137,33 +136,33 @@ fn bad_input_names_the_culprit() {
         ("\"motor1.vector -> car.T_m1\"", "only Real variables"),
         ("\"motor1.T_e car.T_m1\"", "needs 'a.x -> b.y'"),
     ] {
-        let p = scenario(dir, sim, conn);
-        let e = run(&p, dir).err().unwrap();
+        let p = scenario(&dir, sim, conn);
+        let e = run(&p, &dir).err().unwrap();
         assert!(e.contains(needle), "{e} lacks {needle}");
     }
-    let p = scenario(dir, "[simulation]\nstep = -1\nstop_time = 1\n", "");
+    let p = scenario(&dir, "[simulation]\nstep = -1\nstop_time = 1\n", "");
     assert!(
-        run(&p, dir)
+        run(&p, &dir)
             .err()
             .unwrap()
             .contains("simulation.step = -1 must be > 0")
     );
     std::fs::write(dir.join("s.toml"), "[fmus\n").unwrap();
     assert!(
-        run(&dir.join("s.toml"), dir)
+        run(&dir.join("s.toml"), &dir)
             .err()
             .unwrap()
             .contains("TOML parse error")
     );
     // A parameter the FMU refuses: the FMU's own message reaches the user.
     let body = "[simulation]\nstep = 1e-4\nstop_time = 0.01\n";
-    let p = scenario(dir, body, "");
+    let p = scenario(&dir, body, "");
     let text = std::fs::read_to_string(&p).unwrap().replace(
         "name = \"car\"\nfmu = \"car\"\n",
         "name = \"car\"\nfmu = \"car\"\nparameters = { m_c = -1.0 }\n",
     );
     std::fs::write(&p, text).unwrap();
-    let e = run(&p, dir).err().unwrap();
+    let e = run(&p, &dir).err().unwrap();
     assert!(
         e.contains("car: fmi2ExitInitializationMode returned fmi2Error")
             && e.contains("'m_c' = -1"),
@@ -174,7 +173,6 @@ fn bad_input_names_the_culprit() {
 #[test]
 fn an_fmu_that_is_not_co_simulation_or_fails_a_step_is_named() {
     let dir = tmp("notcs");
-    let dir = dir.0.as_path();
     // A model-exchange-only FMU (the MotorCar's description without its CoSimulation element).
     let (_, car) = fmus();
     let md = {
@@ -204,13 +202,13 @@ fn an_fmu_that_is_not_co_simulation_or_fails_a_step_is_named() {
     assert!(e.contains("not a Co-Simulation FMU"), "{e}");
     // A step that fails: an internal step far beyond the car's stability limit.
     let body = "[simulation]\nstep = 1e-2\nstop_time = 2.0\n";
-    let p = scenario(dir, body, &coupling());
+    let p = scenario(&dir, body, &coupling());
     let text = std::fs::read_to_string(&p).unwrap().replace(
         "name = \"car\"\nfmu = \"car\"\n",
         "name = \"car\"\nfmu = \"car\"\nparameters = { h_int = 1e-3 }\n",
     );
     std::fs::write(&p, text).unwrap();
-    let e = run(&p, dir).err().unwrap();
+    let e = run(&p, &dir).err().unwrap();
     assert!(
         e.contains("car: fmi2DoStep returned fmi2Error") && e.contains("diverged"),
         "{e}"
@@ -220,10 +218,9 @@ fn an_fmu_that_is_not_co_simulation_or_fails_a_step_is_named() {
 #[test]
 fn a_failing_phase_keeps_what_was_recorded() {
     let dir = tmp("timeout");
-    let dir = dir.0.as_path();
     let body = "[simulation]\nstep = 1e-4\nstop_time = 1.0\n[[phases]]\nname = \"never\"\nuntil = \"car.v >= 100\"\ntimeout = 0.05\n[[record]]\nfile = \"r.csv\"\ninterval = 1e-3\nvariables = [\"car.v\"]\n";
-    let p = scenario(dir, body, &coupling());
-    let e = run(&p, dir).err().unwrap();
+    let p = scenario(&dir, body, &coupling());
+    let e = run(&p, &dir).err().unwrap();
     assert!(
         e.contains("phase 'never': 'car.v >= 100' not reached within 0.05 s"),
         "{e}"
@@ -235,7 +232,6 @@ fn a_failing_phase_keeps_what_was_recorded() {
 #[test]
 fn short_traction_run_follows_newton_and_shares_the_load() {
     let dir = tmp("traction");
-    let dir = dir.0.as_path();
     let set: String = (1..=4)
         .map(|k| format!("\"motor{k}.omega_ref\" = 153.0\n"))
         .collect();
@@ -243,8 +239,8 @@ fn short_traction_run_follows_newton_and_shares_the_load() {
         "[simulation]\nstep = 1e-4\nstop_time = 2.0\n[[phases]]\nname = \"traction\"\nduration = 2.0\n[phases.set]\n{set}\
          [[record]]\nfile = \"r.csv\"\ninterval = 1e-3\nvariables = [\"car.v\", \"motor1.T_e_avg\", \"motor2.T_e_avg\", \"motor3.T_e_avg\", \"motor4.T_e_avg\", \"car.F_res\"]\n"
     );
-    let p = scenario(dir, &body, &coupling());
-    let sum = run(&p, dir).unwrap();
+    let p = scenario(&dir, &body, &coupling());
+    let sum = run(&p, &dir).unwrap();
     // The sampled doStep time, scaled to all steps, is most of the wall time and not more.
     assert!(
         sum.in_fmus > 0.5 * sum.wall && sum.in_fmus < sum.wall,
@@ -280,7 +276,6 @@ fn short_traction_run_follows_newton_and_shares_the_load() {
 #[test]
 fn gauss_seidel_and_jacobi_agree_to_the_coupling_delay() {
     let dir = tmp("algorithms");
-    let dir = dir.0.as_path();
     let mut v = Vec::new();
     for alg in ["gauss-seidel", "jacobi"] {
         let set: String = (1..=4)
@@ -290,8 +285,8 @@ fn gauss_seidel_and_jacobi_agree_to_the_coupling_delay() {
             "[simulation]\nstep = 1e-4\nalgorithm = \"{alg}\"\nstop_time = 0.5\n[[phases]]\nname = \"t\"\nduration = 0.5\n[phases.set]\n{set}\
              [[record]]\nfile = \"{alg}.csv\"\ninterval = 0.5\nvariables = [\"car.v\"]\n"
         );
-        let p = scenario(dir, &body, &coupling());
-        run(&p, dir).unwrap();
+        let p = scenario(&dir, &body, &coupling());
+        run(&p, &dir).unwrap();
         let (_, rows) = csv(&dir.join(format!("{alg}.csv")));
         v.push(rows.last().unwrap()[1]);
     }
@@ -301,7 +296,6 @@ fn gauss_seidel_and_jacobi_agree_to_the_coupling_delay() {
 #[test]
 fn lines_command_finds_a_recorded_tone_and_names_a_missing_file() {
     let dir = tmp("lines");
-    let dir = dir.0.as_path();
     let mut text = String::from("\"time\",\"a.tone\",\"a.noise\"\n");
     let mut s = 0x2545_F491_4F6C_DD1Du64;
     for k in 0..30_000 {
@@ -347,9 +341,8 @@ fn lines_command_finds_a_recorded_tone_and_names_a_missing_file() {
 #[test]
 fn simulate_takes_stop_time_and_parameter_overrides_from_the_command_line() {
     let dir = tmp("cli");
-    let dir = dir.0.as_path();
     let body = "[simulation]\nstep = 1e-4\nstop_time = 10.0\n[[record]]\nfile = \"r.csv\"\ninterval = 1e-3\nvariables = [\"car.v\"]\n";
-    let p = scenario(dir, body, &coupling());
+    let p = scenario(&dir, body, &coupling());
     let cosim = env!("CARGO_BIN_EXE_cosim");
     let sim = |extra: &[&str]| {
         let mut args = vec!["simulate", p.to_str().unwrap(), "--output-dir"];
@@ -394,12 +387,11 @@ fn simulate_takes_stop_time_and_parameter_overrides_from_the_command_line() {
 #[test]
 fn ctrl_c_stops_with_one_line_and_keeps_what_was_recorded() {
     let dir = tmp("sigint");
-    let dir = dir.0.as_path();
     let body = "[simulation]\nstep = 1e-4\nstop_time = 60.0\n[[record]]\nfile = \"r.csv\"\ninterval = 1e-3\nvariables = [\"car.v\", \"motor1.T_e\"]\n";
-    let p = scenario(dir, body, &coupling());
+    let p = scenario(&dir, body, &coupling());
     let child = std::process::Command::new(env!("CARGO_BIN_EXE_cosim"))
         .args(["simulate", p.to_str().unwrap(), "--output-dir"])
-        .arg(dir)
+        .arg(&*dir)
         .stdout(std::process::Stdio::piped())
         .stderr(std::process::Stdio::piped())
         .spawn()
