@@ -107,7 +107,7 @@ pub struct Summary {
     /// Wall time spent inside the FMUs' `fmi2DoStep` (everything else is the master's:
     /// getters, setters, recording, phase logic). Gauss–Seidel times the doStep calls of
     /// one step in [`TIMING_STRIDE`], drawn at random, and scales up: timing every call
-    /// would itself cost about 1 % of the run.
+    /// would itself cost about 1.5 % of the run.
     pub in_fmus: f64,
     /// Start time of each phase entered, with its name.
     pub phases: Vec<(String, f64)>,
