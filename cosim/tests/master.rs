@@ -433,3 +433,66 @@ fn ctrl_c_stops_with_one_line_and_keeps_what_was_recorded() {
         "last row at {last} s, stopped at {t_stop} s"
     );
 }
+
+/// Energy across the FMU boundary over 1 s of traction: the work the four motors report
+/// (Σ∫P_mech) equals the work of the torques the master hands to the car on the rotor
+/// speeds it hands back, and it goes into the car's mechanical energy, the running
+/// resistance (∫F_res·v) and a dissipation (creep, dampers: about 1 % in the first second,
+/// the start transient) that cannot be negative.
+#[test]
+fn coupled_energy_balance_closes_across_the_fmus() {
+    let dir = tmp("energy");
+    let set: String = (1..=4)
+        .map(|k| format!("\"motor{k}.omega_ref\" = 153.0\n"))
+        .collect();
+    let vars: Vec<String> = ["car.E_mech", "car.F_res", "car.v"]
+        .iter()
+        .map(|s| format!("\"{s}\""))
+        .chain((1..=4).flat_map(|k| {
+            [
+                format!("\"motor{k}.P_mech\""),
+                format!("\"motor{k}.T_e\""),
+                format!("\"car.omega_m{k}\""),
+            ]
+        }))
+        .collect();
+    let h = 1e-4;
+    let body = format!(
+        "[simulation]\nstep = {h}\nstop_time = 1.0\n[[phases]]\nname = \"traction\"\nduration = 1.0\n[phases.set]\n{set}\
+         [[record]]\nfile = \"e.csv\"\ninterval = {h}\nvariables = [{}]\n",
+        vars.join(", ")
+    );
+    let p = scenario(&dir, &body, &coupling());
+    run(&p, &dir).unwrap();
+    let (_, rows) = csv(&dir.join("e.csv"));
+    let col = |r: &Vec<f64>, k: usize, m: usize| r[4 + 3 * k + m];
+    // Motor side: P_mech is the mean over the step ending at the row's time.
+    let w_motors: f64 = rows[1..]
+        .iter()
+        .map(|r| (0..4).map(|k| col(r, k, 0)).sum::<f64>() * h)
+        .sum();
+    // Car side (Gauss–Seidel: the car steps t -> t + h with the torques at t + h).
+    let w_coupled: f64 = rows
+        .windows(2)
+        .map(|w| {
+            (0..4)
+                .map(|k| col(&w[1], k, 1) * 0.5 * (col(&w[0], k, 2) + col(&w[1], k, 2)) * h)
+                .sum::<f64>()
+        })
+        .sum();
+    let resistance: f64 = rows
+        .windows(2)
+        .map(|w| 0.5 * (w[0][2] * w[0][3] + w[1][2] * w[1][3]) * h)
+        .sum();
+    let e_mech = rows.last().unwrap()[1];
+    assert!(w_motors > 2e4, "the motors did work: {w_motors} J");
+    assert!(
+        (w_coupled - w_motors).abs() < 1e-3 * w_motors,
+        "coupled {w_coupled} J vs motors {w_motors} J"
+    );
+    let dissipated = w_motors - resistance - e_mech;
+    assert!(
+        dissipated > 0.0 && dissipated < 0.02 * w_motors,
+        "motors {w_motors} J = E_mech {e_mech} J + resistance {resistance} J + {dissipated} J"
+    );
+}
