@@ -155,10 +155,11 @@ fn ssp(scenario: &Path, out: &Path) -> Result<(), Error> {
 }
 
 fn report(dir: &Path) -> Result<(), Error> {
-    for p in cosim::plots::paper_cycle(dir)? {
+    let figures = cosim::plots::paper_cycle(dir)?;
+    for p in &figures {
         println!("wrote {}", p.display());
     }
-    let md = cosim::report::paper_cycle(dir)?;
+    let md = cosim::report::paper_cycle(dir, &figures)?;
     let path = dir.join("report.md");
     std::fs::write(&path, &md)
         .map_err(|e| Error::Io(format!("cannot write {}: {e}", path.display())))?;

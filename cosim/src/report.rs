@@ -101,7 +101,9 @@ pub fn phase_starts(dir: &Path) -> Result<Vec<f64>> {
     Ok(starts)
 }
 
-pub fn paper_cycle(dir: &Path) -> Result<String> {
+/// report.md of a paper-cycle run in `dir`: the paper's figures against the run's, the
+/// gear-mesh line, the grid power, the run's speed, and the `figures` drawn from it.
+pub fn paper_cycle(dir: &Path, figures: &[std::path::PathBuf]) -> Result<String> {
     let cyc = Table::read(&dir.join("cycle.csv"))?;
     let cur = Table::read(&dir.join("currents.csv"))?;
     let run = Table::read(&dir.join("run.csv"))?;
@@ -354,6 +356,12 @@ pub fn paper_cycle(dir: &Path) -> Result<String> {
         if brake_above { "yes" } else { "no" },
         if brake_above { "yes" } else { "**no**" }
     );
+    let within = rows.iter().filter(|r| r.ok).count();
+    let _ = writeln!(
+        md,
+        "\n{within} of {} quantities within their band.",
+        rows.len()
+    );
     let sidebands =
         peak_ratio(spec, dt, mesh_f - f1_100, 2.0).max(peak_ratio(spec, dt, mesh_f + f1_100, 2.0));
     let _ = writeln!(
@@ -381,11 +389,9 @@ pub fn paper_cycle(dir: &Path) -> Result<String> {
         sim / wall,
         100.0 * (1.0 - fmus / wall)
     );
-    let within = rows.iter().filter(|r| r.ok).count();
-    let _ = writeln!(
-        md,
-        "\n{within} of {} quantities within their band.",
-        rows.len()
-    );
+    let _ = writeln!(md, "\n## Figures\n");
+    for f in figures.iter().filter_map(|f| f.file_name()?.to_str()) {
+        let _ = writeln!(md, "![{f}]({f})\n");
+    }
     Ok(md)
 }
