@@ -105,9 +105,11 @@ pub struct Summary {
     pub simulated: f64,
     pub wall: f64,
     /// Wall time spent inside the FMUs' `fmi2DoStep` (everything else is the master's:
-    /// getters, setters, recording, phase logic). Gauss–Seidel times the doStep calls of
-    /// one step in [`TIMING_STRIDE`], drawn at random, and scales up: timing every call
-    /// would itself cost about 1.5 % of the run.
+    /// getters, setters, recording, phase logic). Gauss–Seidel times one step in
+    /// [`TIMING_STRIDE`], drawn at random: its doStep calls and the whole step, less the
+    /// timer's own cost; the stepping loop's wall time times the share of doStep in the
+    /// timed steps gives this (timing every call would itself cost about 1.5 % of the run,
+    /// and a ratio stays within the loop's time however a pause falls).
     pub in_fmus: f64,
     /// Start time of each phase entered, with its name.
     pub phases: Vec<(String, f64)>,
@@ -416,10 +418,11 @@ impl System {
             self.refresh(i)?;
         }
         let started = std::time::Instant::now();
-        let ticks0 = ticks();
-        // doStep ticks of the timed steps, and how many steps were timed.
-        let (mut in_fmus, mut timed) = (0u64, 0u64);
+        // Ticks inside and outside doStep over the timed steps.
+        let (mut inside, mut outside) = (0u64, 0u64);
+
         let mut sampler = Sampler::new();
+        let jacobi = self.scenario.simulation.algorithm == Algorithm::Jacobi;
         let mut summary = Summary {
             simulated: 0.0,
             wall: 0.0,
@@ -440,6 +443,8 @@ impl System {
             // The step at which some recorder samples next.
             let mut next_record = self.record(&mut recorders, 0, 0.0)?;
             loop {
+                let time = jacobi || sampler.next();
+                let t0 = if time { ticks() } else { 0 };
                 let t = step as f64 * h;
                 if let Some((p, until, _)) = phases.get(phase) {
                     let elapsed = t - phase_start;
@@ -481,10 +486,7 @@ impl System {
                 if stop.load(Ordering::Relaxed) {
                     return Err(Error::Io(format!("interrupted at t = {t:.4} s")));
                 }
-                if let Some(spent) = self.step(t, h, sampler.next())? {
-                    in_fmus += spent;
-                    timed += 1;
-                }
+                let timed = self.step(t, h, time)?;
                 step += 1;
                 if progress.due() {
                     progress.show(step as f64 * h, stop_time, started.elapsed().as_secs_f64());
@@ -493,9 +495,16 @@ impl System {
                 if step == next_record {
                     next_record = self.record(&mut recorders, step, step as f64 * h)?;
                 }
+                if let Some(d) = timed {
+                    // The whole step less the cost of its own timer reads.
+                    let whole = (ticks() - t0).saturating_sub((1 + 2 * d.timings) * self.timer);
+                    inside += d.inside;
+                    outside += whole.saturating_sub(d.inside);
+                }
             }
             Ok(())
         })();
+        let looped = started.elapsed().as_secs_f64();
         progress.finish();
         let mut written = Ok(());
         for r in &mut recorders {
@@ -504,10 +513,8 @@ impl System {
             }
         }
         summary.wall = started.elapsed().as_secs_f64();
-        // Scaled from the timed steps to all; ticks to seconds by the run's own ratio.
-        let total = (ticks() - ticks0) as f64;
-        summary.in_fmus = if total > 0.0 && timed > 0 {
-            summary.wall * (in_fmus as f64 * step as f64 / timed as f64) / total
+        summary.in_fmus = if inside + outside > 0 {
+            looped * inside as f64 / (inside + outside) as f64
         } else {
             0.0
         };
@@ -591,10 +598,11 @@ impl System {
         Ok(())
     }
 
-    /// One communication step from t; returns the [`ticks`] spent inside `fmi2DoStep` if
-    /// this step was timed (`time`, or always for Jacobi).
-    fn step(&mut self, t: f64, h: f64, time: bool) -> Result<Option<u64>> {
+    /// One communication step from t; returns its doStep timing if this step was timed
+    /// (`time`, or always for Jacobi).
+    fn step(&mut self, t: f64, h: f64, time: bool) -> Result<Option<Timed>> {
         let mut in_do_step = 0;
+        let mut timings = self.instances.len() as u64;
         match self.scenario.simulation.algorithm {
             Algorithm::GaussSeidel => {
                 for k in 0..self.order.len() {
@@ -628,6 +636,7 @@ impl System {
                 match self.helper.take() {
                     Some(helper) => {
                         let r = self.parallel_step(&helper, t, h);
+                        timings = helper.mine.len() as u64;
                         self.helper = Some(helper);
                         in_do_step += r?;
                     }
@@ -646,8 +655,18 @@ impl System {
                 }
             }
         }
-        Ok(Some(in_do_step))
+        Ok(Some(Timed {
+            inside: in_do_step,
+            timings,
+        }))
     }
+}
+
+/// The doStep time of one timed step: ticks inside `fmi2DoStep` (the longer thread's when
+/// two step in parallel) and how many doStep timings this thread took.
+struct Timed {
+    inside: u64,
+    timings: u64,
 }
 
 /// One step in this many, on average, has its doStep calls timed.
