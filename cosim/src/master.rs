@@ -199,7 +199,14 @@ impl System {
         } else {
             let mut o = Vec::new();
             for n in sys.scenario.simulation.order.clone() {
-                o.push(sys.instance_index(&sp, &n)?);
+                let i = sys.instance_index(&sp, &n)?;
+                if o.contains(&i) {
+                    return Err(scenario_err(
+                        &sp,
+                        format!("simulation.order names '{n}' twice"),
+                    ));
+                }
+                o.push(i);
             }
             if o.len() != sys.instances.len() {
                 return Err(scenario_err(
