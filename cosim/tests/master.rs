@@ -140,6 +140,13 @@ fn bad_input_names_the_culprit() {
         let e = run(&p, &dir).err().unwrap();
         assert!(e.contains(needle), "{e} lacks {needle}");
     }
+    let p = scenario(
+        &dir,
+        "[simulation]\nstep = 1e-4\nstop_time = 0.01\norder = [\"motor1\", \"motor1\", \"motor2\", \"motor3\", \"car\"]\n",
+        "",
+    );
+    let e = run(&p, &dir).err().unwrap();
+    assert!(e.contains("simulation.order names 'motor1' twice"), "{e}");
     let p = scenario(&dir, "[simulation]\nstep = -1\nstop_time = 1\n", "");
     assert!(
         run(&p, &dir)
