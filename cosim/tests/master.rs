@@ -60,6 +60,18 @@ fn coupling() -> String {
         .join(", ")
 }
 
+/// A simulation section (with `algorithm`, if any) and one traction phase of `stop` seconds
+/// with the paper's 153 rad/s reference for all four motors, step 1e-4 s.
+fn traction(algorithm: &str, stop: f64) -> String {
+    let set: String = (1..=4)
+        .map(|k| format!("\"motor{k}.omega_ref\" = 153.0\n"))
+        .collect();
+    format!(
+        "[simulation]\nstep = 1e-4\nalgorithm = \"{algorithm}\"\nstop_time = {stop}\n\
+         [[phases]]\nname = \"traction\"\nduration = {stop}\n[phases.set]\n{set}"
+    )
+}
+
 fn run(path: &Path, out: &Path) -> Result<cosim::master::Summary, String> {
     let s = Scenario::load(path).map_err(|e| e.to_string())?;
     let mut sys = System::build(s, path).map_err(|e| e.to_string())?;
@@ -239,16 +251,13 @@ fn a_failing_phase_keeps_what_was_recorded() {
 #[test]
 fn short_traction_run_follows_newton_and_shares_the_load() {
     let dir = tmp("traction");
-    let set: String = (1..=4)
-        .map(|k| format!("\"motor{k}.omega_ref\" = 153.0\n"))
-        .collect();
     let body = format!(
-        "[simulation]\nstep = 1e-4\nstop_time = 2.0\n[[phases]]\nname = \"traction\"\nduration = 2.0\n[phases.set]\n{set}\
-         [[record]]\nfile = \"r.csv\"\ninterval = 1e-3\nvariables = [\"car.v\", \"motor1.T_e_avg\", \"motor2.T_e_avg\", \"motor3.T_e_avg\", \"motor4.T_e_avg\", \"car.F_res\"]\n"
+        "{}[[record]]\nfile = \"r.csv\"\ninterval = 1e-3\nvariables = [\"car.v\", \"motor1.T_e_avg\", \"motor2.T_e_avg\", \"motor3.T_e_avg\", \"motor4.T_e_avg\", \"car.F_res\"]\n",
+        traction("gauss-seidel", 2.0)
     );
     let p = scenario(&dir, &body, &coupling());
     let sum = run(&p, &dir).unwrap();
-    // The sampled doStep time, scaled to all steps, is most of the wall time and not more.
+    // The in-FMU time estimated from the timed steps is most of the wall time and not more.
     assert!(
         sum.in_fmus > 0.5 * sum.wall && sum.in_fmus < sum.wall,
         "in FMUs {} s of {} s",
@@ -285,12 +294,9 @@ fn gauss_seidel_and_jacobi_agree_to_the_coupling_delay() {
     let dir = tmp("algorithms");
     let mut v = Vec::new();
     for alg in ["gauss-seidel", "jacobi"] {
-        let set: String = (1..=4)
-            .map(|k| format!("\"motor{k}.omega_ref\" = 153.0\n"))
-            .collect();
         let body = format!(
-            "[simulation]\nstep = 1e-4\nalgorithm = \"{alg}\"\nstop_time = 0.5\n[[phases]]\nname = \"t\"\nduration = 0.5\n[phases.set]\n{set}\
-             [[record]]\nfile = \"{alg}.csv\"\ninterval = 0.5\nvariables = [\"car.v\"]\n"
+            "{}[[record]]\nfile = \"{alg}.csv\"\ninterval = 0.5\nvariables = [\"car.v\"]\n",
+            traction(alg, 0.5)
         );
         let p = scenario(&dir, &body, &coupling());
         run(&p, &dir).unwrap();
@@ -449,9 +455,6 @@ fn ctrl_c_stops_with_one_line_and_keeps_what_was_recorded() {
 #[test]
 fn coupled_energy_balance_closes_across_the_fmus() {
     let dir = tmp("energy");
-    let set: String = (1..=4)
-        .map(|k| format!("\"motor{k}.omega_ref\" = 153.0\n"))
-        .collect();
     let vars: Vec<String> = ["car.E_mech", "car.F_res", "car.v"]
         .iter()
         .map(|s| format!("\"{s}\""))
@@ -465,8 +468,8 @@ fn coupled_energy_balance_closes_across_the_fmus() {
         .collect();
     let h = 1e-4;
     let body = format!(
-        "[simulation]\nstep = {h}\nstop_time = 1.0\n[[phases]]\nname = \"traction\"\nduration = 1.0\n[phases.set]\n{set}\
-         [[record]]\nfile = \"e.csv\"\ninterval = {h}\nvariables = [{}]\n",
+        "{}[[record]]\nfile = \"e.csv\"\ninterval = {h}\nvariables = [{}]\n",
+        traction("gauss-seidel", 1.0),
         vars.join(", ")
     );
     let p = scenario(&dir, &body, &coupling());
