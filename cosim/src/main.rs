@@ -61,14 +61,13 @@ fn simulate(scenario: &Path, out: &Path, options: &[String]) -> Result<(), Error
             "--stop-time" => {
                 s.simulation.stop_time = value
                     .parse()
-                    .ok()
-                    .filter(|t: &f64| t.is_finite() && *t > 0.0)
-                    .ok_or_else(|| usage(format!("--stop-time '{value}' must be a time > 0")))?;
+                    .map_err(|_| usage(format!("--stop-time '{value}' is not a number")))?;
             }
             "--set" => s.set_parameter(value).map_err(usage)?,
             _ => return Err(usage(format!("unknown option '{option}'"))),
         }
     }
+    s.check().map_err(usage)?;
     let mut sys = System::build(s, scenario)?;
     // SAFETY: installing a signal handler that only stores to an atomic.
     unsafe { libc::signal(libc::SIGINT, on_sigint as *const () as libc::sighandler_t) };
@@ -168,8 +167,11 @@ fn report(dir: &Path) -> Result<(), Error> {
     Ok(())
 }
 
+/// Half width of the window `cosim lines` searches around each frequency, Hz.
+const LINE_TOL: f64 = 2.0;
+
 /// Spectral lines in every column of a recording from `from` seconds on: the Welch
-/// amplitude at each frequency (±2 Hz) and its ratio to the noise around it
+/// amplitude at each frequency (±[`LINE_TOL`]) and its ratio to the noise around it
 /// ([`cosim::analysis::line`]).
 fn lines(csv: &Path, from: &str, freqs: &[String]) -> Result<(), Error> {
     let bad = |what: &str, x: &str| Error::Io(format!("{what} '{x}' is not a number"));
@@ -188,10 +190,14 @@ fn lines(csv: &Path, from: &str, freqs: &[String]) -> Result<(), Error> {
         )));
     }
     let dt = (t[range.end - 1] - t[range.start]) / (range.len() - 1) as f64;
-    if let Some(f) = freqs.iter().find(|&&f| !(f >= 2.0 && f + 2.0 <= 0.5 / dt)) {
+    let nyquist = 0.5 / dt;
+    if let Some(f) = freqs
+        .iter()
+        .find(|&&f| !(f >= LINE_TOL && f + LINE_TOL <= nyquist))
+    {
         return Err(Error::Io(format!(
-            "frequency {f} Hz is outside 2 Hz … {} Hz (the recording's Nyquist frequency less the ±2 Hz window)",
-            0.5 / dt - 2.0
+            "frequency {f} Hz is outside {LINE_TOL} … {} Hz (the recording's Nyquist frequency less the ±{LINE_TOL} Hz window)",
+            nyquist - LINE_TOL
         )));
     }
     println!("amplitude (in the column's unit) and ratio to the noise around, at each frequency");
@@ -203,7 +209,7 @@ fn lines(csv: &Path, from: &str, freqs: &[String]) -> Result<(), Error> {
     for (name, x) in table.columns.iter().filter(|(n, _)| *n != "time") {
         print!("{name:<24}");
         for &f in &freqs {
-            let (a, r) = cosim::analysis::line(&x[range.clone()], dt, f, 2.0);
+            let (a, r) = cosim::analysis::line(&x[range.clone()], dt, f, LINE_TOL);
             print!("{:>22}", format!("{a:.3e} {r:6.2}x"));
         }
         println!();

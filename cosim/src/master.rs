@@ -427,7 +427,6 @@ impl System {
         let started = std::time::Instant::now();
         // Ticks inside and outside doStep over the timed steps.
         let (mut inside, mut outside) = (0u64, 0u64);
-
         let mut sampler = Sampler::new();
         let jacobi = self.scenario.simulation.algorithm == Algorithm::Jacobi;
         let mut summary = Summary {
@@ -690,12 +689,7 @@ impl Sampler {
 
     #[inline]
     fn next(&mut self) -> bool {
-        let mut x = self.0;
-        x ^= x << 13;
-        x ^= x >> 7;
-        x ^= x << 17;
-        self.0 = x;
-        x <= u64::MAX / TIMING_STRIDE
+        crate::analysis::xorshift64(&mut self.0) <= u64::MAX / TIMING_STRIDE
     }
 }
 
@@ -812,8 +806,9 @@ struct Shared {
 /// microseconds, too short for a sleeping barrier).
 struct Helper {
     shared: Arc<Shared>,
-    /// The instances this thread steps itself, and those the helper steps.
+    /// The instances this thread steps itself.
     mine: Vec<usize>,
+    /// The instances the helper steps (this thread stores their outputs after each step).
     theirs: Vec<usize>,
     thread: Option<std::thread::JoinHandle<()>>,
 }
@@ -933,8 +928,8 @@ mod tests {
     use super::*;
 
     /// The timed steps are one in TIMING_STRIDE, and as often among the steps of any short
-    /// period (the recorders' 2, 10, 100) as among the others, so the scaled doStep time is
-    /// unbiased however the per-step cost varies with the step number.
+    /// period (the recorders' 2, 10, 100) as among the others, so the share of doStep in the
+    /// timed steps stands for all steps however the per-step cost varies with the step.
     #[test]
     fn timing_sample_is_uniform_over_periodic_patterns() {
         let n = 2_000_000u64;

@@ -469,22 +469,19 @@ mod tests {
             .collect();
         // In memory: the axis-label band below the plot must hold glyph pixels.
         let (w, h) = (600u32, 300u32);
+        let series = [Series {
+            t: &t,
+            y: &y,
+            label: "sine",
+            color: PHASES[0],
+        }];
+        let draw = |area: &DrawingArea<BitMapBackend, Shift>| {
+            panel(area, "test", "y [1]", (0.0, 5.0), &series)
+        };
         let mut buf = vec![255u8; (w * h * 3) as usize];
         {
             let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
-            panel(
-                &root,
-                "test",
-                "y [1]",
-                (0.0, 5.0),
-                &[Series {
-                    t: &t,
-                    y: &y,
-                    label: "sine",
-                    color: PHASES[0],
-                }],
-            )
-            .unwrap();
+            draw(&root).unwrap();
             root.present().unwrap();
         }
         let dark_in_rows = |r0: u32, r1: u32| {
@@ -497,21 +494,7 @@ mod tests {
         assert!(dark_in_rows(0, 25) > 30, "caption rendered");
         // To a file: a PNG.
         let path = std::env::temp_dir().join(format!("cosim-plot-{}.png", std::process::id()));
-        figure(&path, 1, 1, |a| {
-            panel(
-                &a[0],
-                "test",
-                "y",
-                (0.0, 5.0),
-                &[Series {
-                    t: &t,
-                    y: &y,
-                    label: "sine",
-                    color: PHASES[0],
-                }],
-            )
-        })
-        .unwrap();
+        figure(&path, 1, 1, |a| draw(&a[0])).unwrap();
         let bytes = std::fs::read(&path).unwrap();
         assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
         std::fs::remove_file(&path).ok();

@@ -156,6 +156,7 @@ pub fn paper_cycle(dir: &Path, figures: &[std::path::PathBuf]) -> Result<String>
     let t99 = crossing(t, v, 27.5, true).unwrap_or(f64::NAN);
     let spec = &sa[wc(c100.0, c100.0 + 10.0)];
     let mesh_f = 29.0 * two_pi * fr_100 / two_pi;
+    let mesh_ratio = peak_ratio(spec, dt, mesh_f, 2.0);
     let rows = vec![
         row(
             "motor torque, traction plateau",
@@ -304,7 +305,7 @@ pub fn paper_cycle(dir: &Path, figures: &[std::path::PathBuf]) -> Result<String>
         row(
             "gear-mesh peak in the stator current at 100 km/h (amplitude over its neighbourhood)",
             "visible",
-            peak_ratio(spec, dt, mesh_f, 2.0),
+            mesh_ratio,
             "×",
             3.0,
             f64::INFINITY,
@@ -367,7 +368,7 @@ pub fn paper_cycle(dir: &Path, figures: &[std::path::PathBuf]) -> Result<String>
     let _ = writeln!(
         md,
         "\n## The gear-mesh line\n\nThe line test compares the Welch-averaged spectrum (1 s segments) at the frequency with the same statistic around it, so noise alone reads about 1×. At 100 km/h the stator current shows {:.1}× at f_c = {mesh_f:.1} Hz and {sidebands:.1}× at the larger of the sidebands f_c ± f₁ (where a torque ripple at f_c appears in a phase current). The car's mesh-force ripple at f_c is small (a helical pair with a large total contact ratio), the rotor inertia filters it further, and what reaches the speed PI moves the torque reference by far less than the DTC's hysteresis band, so the line stays below the inverter's switching noise: the paper's visible mesh line is not reproduced by this model (README, Deviations).",
-        peak_ratio(spec, dt, mesh_f, 2.0)
+        mesh_ratio
     );
     let _ = writeln!(md, "\n## Grid power, Eq. (12)\n");
     let _ = writeln!(

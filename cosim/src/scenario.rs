@@ -97,31 +97,36 @@ impl Scenario {
                 *p = base.join(&*p);
             }
         }
-        if !(s.simulation.step > 0.0 && s.simulation.step.is_finite()) {
-            return Err(err(format!(
-                "simulation.step = {} must be > 0",
-                s.simulation.step
-            )));
-        }
-        if !(s.simulation.stop_time > 0.0 && s.simulation.stop_time.is_finite()) {
-            return Err(err(format!(
-                "simulation.stop_time = {} must be > 0",
-                s.simulation.stop_time
-            )));
-        }
-        for ph in &s.phases {
-            if ph.duration.is_none() && ph.until.is_none() {
-                return Err(err(format!(
-                    "phase '{}' needs a duration or an until condition",
-                    ph.name
-                )));
-            }
-        }
+        s.check().map_err(err)?;
         Ok(s)
     }
-}
 
-impl Scenario {
+    /// What a scenario must satisfy beyond its TOML shape (checked on loading, and again
+    /// after command-line overrides).
+    pub fn check(&self) -> std::result::Result<(), String> {
+        let sim = &self.simulation;
+        if !(sim.step > 0.0 && sim.step.is_finite()) {
+            return Err(format!("simulation.step = {} must be > 0", sim.step));
+        }
+        if !(sim.stop_time > 0.0 && sim.stop_time.is_finite()) {
+            return Err(format!(
+                "simulation.stop_time = {} must be > 0",
+                sim.stop_time
+            ));
+        }
+        match self
+            .phases
+            .iter()
+            .find(|ph| ph.duration.is_none() && ph.until.is_none())
+        {
+            Some(ph) => Err(format!(
+                "phase '{}' needs a duration or an until condition",
+                ph.name
+            )),
+            None => Ok(()),
+        }
+    }
+
     /// A command-line override `instance.parameter=value`: the value is read as TOML
     /// (`35100.0`, `1`, `true`) and replaces or adds that instance's parameter.
     pub fn set_parameter(&mut self, assignment: &str) -> std::result::Result<(), String> {

@@ -312,10 +312,7 @@ fn lines_command_finds_a_recorded_tone_and_names_a_missing_file() {
     let mut text = String::from("\"time\",\"a.tone\",\"a.noise\"\n");
     let mut s = 0x2545_F491_4F6C_DD1Du64;
     for k in 0..30_000 {
-        s ^= s << 13;
-        s ^= s >> 7;
-        s ^= s << 17;
-        let noise = (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
+        let noise = (cosim::analysis::xorshift64(&mut s) >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
         let t = k as f64 * 1e-4;
         let tone = 0.5 * (2.0 * std::f64::consts::PI * 706.0 * t).sin() + noise;
         text += &format!("{t},{tone},{noise}\n");
@@ -384,9 +381,10 @@ fn simulate_takes_stop_time_and_parameter_overrides_from_the_command_line() {
         (&["--set", "car.m_c=abc"][..], "'abc' is not a value"),
         (
             &["--stop-time", "-1"][..],
-            "--stop-time '-1' must be a time > 0",
+            "simulation.stop_time = -1 must be > 0",
         ),
         (&["--stop-time"][..], "--stop-time needs a value"),
+        (&["--stop-time", "x"][..], "--stop-time 'x' is not a number"),
         (&["--bogus", "1"][..], "unknown option '--bogus'"),
     ] {
         let out = sim(extra);
