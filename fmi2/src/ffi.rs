@@ -137,25 +137,66 @@ unsafe fn string(p: fmi2String) -> Option<String> {
     }
 }
 
-/// `fmuResourceLocation` to a path: `file:///p`, `file:////p` (sent by some importers),
-/// `file://localhost/p`, `file:/p` or a plain path; percent-encoding decoded.
+/// `fmuResourceLocation` to a path on this platform (see [`resource_path`]).
 pub fn parse_resource_location(uri: &str) -> Result<PathBuf, String> {
-    let rest = if let Some(r) = uri.strip_prefix("file://localhost/") {
-        format!("/{r}")
-    } else if let Some(r) = uri.strip_prefix("file://") {
-        if !r.starts_with('/') {
-            return Err(format!("resource location '{uri}' names a remote host"));
+    resource_path(uri, cfg!(windows)).map(PathBuf::from)
+}
+
+/// `fmuResourceLocation` to a path, for Windows or for the other platforms, percent-encoding
+/// decoded (RFC 8089):
+/// - `file:///p`, `file:////p` (sent by some importers), `file://localhost/p`, `file:/p`:
+///   the local path `/p`; on Windows `file:///C:/p` (or `C|`) is `C:\p`;
+/// - `file://server/share/p` names a host: on Windows the UNC path `\\server\share\p`
+///   (as is `file:////server/share/p`, whose path is no drive), elsewhere an error;
+/// - anything without a scheme is a plain path.
+pub fn resource_path(uri: &str, windows: bool) -> Result<String, String> {
+    let Some(rest) = uri.strip_prefix("file:") else {
+        if uri.contains("://") {
+            return Err(format!("resource location '{uri}' is not a file URI"));
         }
-        r.to_string()
-    } else if let Some(r) = uri.strip_prefix("file:") {
-        r.to_string()
-    } else if uri.contains("://") {
-        return Err(format!("resource location '{uri}' is not a file URI"));
-    } else {
-        return Ok(PathBuf::from(uri));
+        return Ok(uri.to_string());
     };
-    let trimmed = format!("/{}", rest.trim_start_matches('/'));
-    percent_decode(&trimmed).map(PathBuf::from)
+    let rest = percent_decode(rest)?;
+    let (host, path) = match rest.strip_prefix("//") {
+        Some(r) if !r.starts_with('/') => match r.split_once('/') {
+            Some(("localhost", p)) => ("", format!("/{p}")),
+            Some((h, p)) => (h, format!("/{p}")),
+            None if r == "localhost" => ("", "/".to_string()),
+            None => (r, "/".to_string()),
+        },
+        _ => ("", rest.clone()),
+    };
+    let local = format!("/{}", path.trim_start_matches('/'));
+    if !windows {
+        return if host.is_empty() {
+            Ok(local)
+        } else {
+            Err(format!(
+                "resource location '{uri}' names a remote host '{host}'"
+            ))
+        };
+    }
+    let drive = |p: &str| {
+        let b = p.as_bytes();
+        b.len() >= 3
+            && b[0] == b'/'
+            && b[1].is_ascii_alphabetic()
+            && (b[2] == b':' || b[2] == b'|')
+            && (b.len() == 3 || b[3] == b'/')
+    };
+    let unc = |h: &str, p: &str| format!("\\\\{h}{}", p.replace('/', "\\"));
+    Ok(if !host.is_empty() {
+        unc(host, &local)
+    } else if drive(&local) {
+        let p = local[1..].replacen('|', ":", 1).replace('/', "\\");
+        if p.len() == 2 { p + "\\" } else { p }
+    } else if rest.starts_with("////") {
+        // `file:////server/share/p`: a UNC path written after an empty authority.
+        let (h, p) = local[1..].split_once('/').unwrap_or((&local[1..], ""));
+        unc(h, &format!("/{p}"))
+    } else {
+        local.replace('/', "\\")
+    })
 }
 
 fn percent_decode(s: &str) -> Result<String, String> {
@@ -1210,4 +1251,51 @@ macro_rules! export_fmu {
             }
         }
     };
+}
+
+#[cfg(test)]
+mod tests {
+    use super::resource_path;
+
+    #[test]
+    fn resource_uris_decode_to_the_paths_of_each_platform() {
+        let cases = [
+            // (uri, elsewhere, windows)
+            ("file:///a%20b/c", Some("/a b/c"), r"\a b\c"),
+            ("file:////a/c", Some("/a/c"), r"\\a\c"),
+            ("file://localhost/a/c", Some("/a/c"), r"\a\c"),
+            ("file:/a/c", Some("/a/c"), r"\a\c"),
+            (
+                "file:///C:/Users/x/res",
+                Some("/C:/Users/x/res"),
+                r"C:\Users\x\res",
+            ),
+            ("file:///c|/res", Some("/c|/res"), r"c:\res"),
+            (
+                "file:///C%3A/My%20Models/res",
+                Some("/C:/My Models/res"),
+                r"C:\My Models\res",
+            ),
+            ("file:///Z:", Some("/Z:"), r"Z:\"),
+            ("file://server/share/res", None, r"\\server\share\res"),
+            (
+                "file:////server/share/res",
+                Some("/server/share/res"),
+                r"\\server\share\res",
+            ),
+            ("relative/res", Some("relative/res"), "relative/res"),
+        ];
+        for (uri, elsewhere, windows) in cases {
+            assert_eq!(
+                resource_path(uri, false).ok().as_deref(),
+                elsewhere,
+                "{uri}"
+            );
+            assert_eq!(resource_path(uri, true).as_deref(), Ok(windows), "{uri}");
+        }
+        for bad in ["file:///bad%zz", "http://host/res", "file:///%ff"] {
+            assert!(resource_path(bad, false).is_err(), "{bad}");
+            assert!(resource_path(bad, true).is_err(), "{bad}");
+        }
+    }
 }
