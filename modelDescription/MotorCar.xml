@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MotorCar" guid="{f286a834-d63e-0dfe-df38-2ecf968a0ecf}" description="High-speed train motor car, 66 DOF (Table 2): car body, 2 bogie frames, 4 wheelsets, 8 axle boxes, 4 gearboxes, gears, pinions and motor rotors; nonlinear suspension, time-varying helical gear mesh (ISO 6336), Hertz + Polach wheel-rail contact, running resistance Eq. (15)" author="traction-drive-fmu contributors" version="0.1.0" copyright="traction-drive-fmu contributors" license="MIT OR Apache-2.0" generationTool="fmi2 export layer (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="MotorCar" guid="{f286a834-d63e-0dfe-df38-2ecf968a0ecf}" description="High-speed train motor car, 66 DOF (Table 2): car body, 2 bogie frames, 4 wheelsets, 8 axle boxes, 4 gearboxes, gears, pinions and motor rotors; nonlinear suspension, time-varying helical gear mesh (ISO 6336), Hertz + Polach wheel-rail contact, running resistance Eq. (15)" author="The traction-drive-fmu developers" version="0.1.0" copyright="Copyright (c) 2026 The traction-drive-fmu developers" license="MIT OR Apache-2.0 (LICENSE-MIT, LICENSE-APACHE); third-party licences in documentation/licenses/" generationTool="traction-drive-fmu fmi2 export layer 0.1.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="MotorCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -96,316 +96,316 @@
   <DefaultExperiment startTime="0.0" stopTime="2.0" stepSize="0.0001"/>
   <ModelVariables>
     <ScalarVariable name="r0" valueReference="0" description="Rolling radius of the wheels (860 mm worn LMA wheel). [S][P] 153.7 rad/s rotor = 100 km/h" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.43"/>
+      <Real unit="m" displayUnit="mm" min="0.00043" max="430.0" start="0.43"/>
     </ScalarVariable>
     <ScalarVariable name="b0" valueReference="1" description="Half distance of the wheel-rail contact points. [S]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.7465"/>
+      <Real unit="m" displayUnit="mm" min="0.0007465000000000001" max="746.5" start="0.7465"/>
     </ScalarVariable>
     <ScalarVariable name="l_t" valueReference="2" description="Half wheelbase of a bogie. [S]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1.25"/>
+      <Real unit="m" min="0.00125" max="1250.0" start="1.25"/>
     </ScalarVariable>
     <ScalarVariable name="l_c" valueReference="3" description="Half distance of the bogie centres. [S]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="8.75"/>
+      <Real unit="m" min="0.00875" max="8750.0" start="8.75"/>
     </ScalarVariable>
     <ScalarVariable name="y_p" valueReference="4" description="Lateral semi-spacing of the primary springs. [S]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1.05"/>
+      <Real unit="m" min="0.0010500000000000002" max="1050.0" start="1.05"/>
     </ScalarVariable>
     <ScalarVariable name="y_as" valueReference="5" description="Lateral semi-spacing of the air springs. [S]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1.01"/>
+      <Real unit="m" min="0.00101" max="1010.0" start="1.01"/>
     </ScalarVariable>
     <ScalarVariable name="y_sv" valueReference="6" description="Lateral semi-spacing of the secondary vertical dampers. [S]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1.32"/>
+      <Real unit="m" min="0.00132" max="1320.0" start="1.32"/>
     </ScalarVariable>
     <ScalarVariable name="y_yd" valueReference="7" description="Lateral semi-spacing of the anti-yaw dampers. [S]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1.35"/>
+      <Real unit="m" min="0.00135" max="1350.0" start="1.35"/>
     </ScalarVariable>
     <ScalarVariable name="h_c" valueReference="8" description="Car body CoG height above rail. [S]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1.7"/>
+      <Real unit="m" min="0.0017" max="1700.0" start="1.7"/>
     </ScalarVariable>
     <ScalarVariable name="h_f" valueReference="9" description="Bogie frame CoG height above rail (without motors). [S]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.5"/>
+      <Real unit="m" min="0.0005" max="500.0" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="h_as" valueReference="10" description="Air spring and secondary vertical damper height above rail. [S]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.76"/>
+      <Real unit="m" min="0.00076" max="760.0" start="0.76"/>
     </ScalarVariable>
     <ScalarVariable name="h_p" valueReference="11" description="Primary coil spring top / damper height above rail. [E] vehicle-model.md" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.78"/>
+      <Real unit="m" min="0.00078" max="780.0" start="0.78"/>
     </ScalarVariable>
     <ScalarVariable name="x_arm" valueReference="12" description="Longitudinal offset of the primary arm node from the axle, towards the bogie centre. [E]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.48"/>
+      <Real unit="m" min="0.00047999999999999996" max="480.0" start="0.48"/>
     </ScalarVariable>
     <ScalarVariable name="h_sec" valueReference="13" description="Height of lateral damper, bump stop, traction rod and anti-yaw dampers above rail. [E]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.6"/>
+      <Real unit="m" min="0.0006" max="600.0" start="0.6"/>
     </ScalarVariable>
     <ScalarVariable name="L_h" valueReference="14" description="Distance of the gearbox hanger rod from the axle, towards the bogie centre. [E]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.5"/>
+      <Real unit="m" min="0.0005" max="500.0" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="e_gb" valueReference="15" description="Longitudinal offset of the gearbox CoG from the axle, towards the bogie centre. [E]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.18"/>
+      <Real unit="m" min="0.0" max="1000.0" start="0.18"/>
     </ScalarVariable>
     <ScalarVariable name="y_d" valueReference="16" description="Lateral offset of the drive line (gear, pinion, motor, hanger) from the track centre. [E] symmetric default; real 0.4-0.5 m" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-1.5" max="1.5" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="m_c" valueReference="17" description="Car body mass. [S] (35.1 t reproduces the paper&apos;s 29.3 s)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" displayUnit="t" start="37200.0"/>
+      <Real unit="kg" displayUnit="t" min="37.2" max="37200000.0" start="37200.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ixx_c" valueReference="18" description="Car body roll inertia. [S]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="107600.0"/>
+      <Real unit="kg.m2" min="107.6" max="107600000.0" start="107600.0"/>
     </ScalarVariable>
     <ScalarVariable name="Iyy_c" valueReference="19" description="Car body pitch inertia. [S]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="1427000.0"/>
+      <Real unit="kg.m2" min="1427.0" max="1427000000.0" start="1427000.0"/>
     </ScalarVariable>
     <ScalarVariable name="Izz_c" valueReference="20" description="Car body yaw inertia. [S]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="1403000.0"/>
+      <Real unit="kg.m2" min="1403.0" max="1403000000.0" start="1403000.0"/>
     </ScalarVariable>
     <ScalarVariable name="m_f" valueReference="21" description="Bogie frame mass without motors. [S]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="2700.0"/>
+      <Real unit="kg" min="2.7" max="2700000.0" start="2700.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ixx_f" valueReference="22" description="Bogie frame roll inertia. [S]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="2190.0"/>
+      <Real unit="kg.m2" min="2.19" max="2190000.0" start="2190.0"/>
     </ScalarVariable>
     <ScalarVariable name="Iyy_f" valueReference="23" description="Bogie frame pitch inertia. [S]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="1480.0"/>
+      <Real unit="kg.m2" min="1.48" max="1480000.0" start="1480.0"/>
     </ScalarVariable>
     <ScalarVariable name="Izz_f" valueReference="24" description="Bogie frame yaw inertia. [S]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="2700.0"/>
+      <Real unit="kg.m2" min="2.7" max="2700000.0" start="2700.0"/>
     </ScalarVariable>
     <ScalarVariable name="m_w" valueReference="25" description="Wheelset mass. [S]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="1935.0"/>
+      <Real unit="kg" min="1.935" max="1935000.0" start="1935.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ixx_w" valueReference="26" description="Wheelset roll inertia. [S]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="950.0"/>
+      <Real unit="kg.m2" min="0.95" max="950000.0" start="950.0"/>
     </ScalarVariable>
     <ScalarVariable name="J_w" valueReference="27" description="Wheelset spin inertia. [S]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="150.0"/>
+      <Real unit="kg.m2" min="0.15" max="150000.0" start="150.0"/>
     </ScalarVariable>
     <ScalarVariable name="Izz_w" valueReference="28" description="Wheelset yaw inertia. [S]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="950.0"/>
+      <Real unit="kg.m2" min="0.95" max="950000.0" start="950.0"/>
     </ScalarVariable>
     <ScalarVariable name="m_ab" valueReference="29" description="Axle box mass (each of eight). [E]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="150.0"/>
+      <Real unit="kg" min="0.15" max="150000.0" start="150.0"/>
     </ScalarVariable>
     <ScalarVariable name="J_ab" valueReference="30" description="Axle box pitch inertia about the axle. [E]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="4.0"/>
+      <Real unit="kg.m2" min="0.004" max="4000.0" start="4.0"/>
     </ScalarVariable>
     <ScalarVariable name="m_st" valueReference="31" description="Motor stator mass (bolted to the frame). [E]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="470.0"/>
+      <Real unit="kg" min="0.47" max="470000.0" start="470.0"/>
     </ScalarVariable>
     <ScalarVariable name="m_rot" valueReference="32" description="Motor rotor mass. [E]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="180.0"/>
+      <Real unit="kg" min="0.18" max="180000.0" start="180.0"/>
     </ScalarVariable>
     <ScalarVariable name="J_rot" valueReference="33" description="Motor rotor inertia about its axis. [E] 1.5-4" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="2.5"/>
+      <Real unit="kg.m2" min="0.0025" max="2500.0" start="2.5"/>
     </ScalarVariable>
     <ScalarVariable name="m_gb" valueReference="34" description="Gearbox housing mass including the pinion. [E]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="450.0"/>
+      <Real unit="kg" min="0.45" max="450000.0" start="450.0"/>
     </ScalarVariable>
     <ScalarVariable name="J_gb" valueReference="35" description="Gearbox housing pitch inertia about the axle. [E]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="45.0"/>
+      <Real unit="kg.m2" min="0.045" max="45000.0" start="45.0"/>
     </ScalarVariable>
     <ScalarVariable name="J_p" valueReference="36" description="Pinion inertia. [E] from the gear geometry" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="0.15"/>
+      <Real unit="kg.m2" min="0.00015" max="150.0" start="0.15"/>
     </ScalarVariable>
     <ScalarVariable name="J_g" valueReference="37" description="Gear inertia. [E] from the gear geometry" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="3.0"/>
+      <Real unit="kg.m2" min="0.003" max="3000.0" start="3.0"/>
     </ScalarVariable>
     <ScalarVariable name="kz_p" valueReference="38" description="Primary vertical (coil) stiffness per axle box. [M]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" displayUnit="MN/m" start="1176000.0"/>
+      <Real unit="N/m" displayUnit="MN/m" min="1176.0" max="1176000000.0" start="1176000.0"/>
     </ScalarVariable>
     <ScalarVariable name="cz_p" valueReference="39" description="Primary vertical damper, first slope per axle box. [M]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="19600.0"/>
+      <Real unit="N.s/m" min="0.0" max="19600000.0" start="19600.0"/>
     </ScalarVariable>
     <ScalarVariable name="vk_p" valueReference="40" description="Primary damper knee velocity. [E]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.1"/>
+      <Real unit="m/s" min="0.0001" max="100.0" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="cz_p2" valueReference="41" description="Primary damper slope above the knee. [E]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="5000.0"/>
+      <Real unit="N.s/m" min="0.0" max="5000000.0" start="5000.0"/>
     </ScalarVariable>
     <ScalarVariable name="kx_p" valueReference="42" description="Primary longitudinal (and radial arm-node vertical) stiffness per axle box. [M]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" displayUnit="MN/m" start="13700000.0"/>
+      <Real unit="N/m" displayUnit="MN/m" min="13700.0" max="13700000000.0" start="13700000.0"/>
     </ScalarVariable>
     <ScalarVariable name="ky_p" valueReference="43" description="Primary lateral stiffness per axle box. [M]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" displayUnit="MN/m" start="6500000.0"/>
+      <Real unit="N/m" displayUnit="MN/m" min="6500.0" max="6500000000.0" start="6500000.0"/>
     </ScalarVariable>
     <ScalarVariable name="kz_as" valueReference="44" description="Air spring vertical stiffness per spring. [S]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" displayUnit="MN/m" start="240000.0"/>
+      <Real unit="N/m" displayUnit="MN/m" min="240.0" max="240000000.0" start="240000.0"/>
     </ScalarVariable>
     <ScalarVariable name="kxy_as" valueReference="45" description="Air spring longitudinal and lateral stiffness per spring. [E]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" displayUnit="MN/m" start="180000.0"/>
+      <Real unit="N/m" displayUnit="MN/m" min="180.0" max="180000000.0" start="180000.0"/>
     </ScalarVariable>
     <ScalarVariable name="c_sv" valueReference="46" description="Secondary vertical damper, first slope. [E]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="40000.0"/>
+      <Real unit="N.s/m" min="0.0" max="40000000.0" start="40000.0"/>
     </ScalarVariable>
     <ScalarVariable name="vk_sv" valueReference="47" description="Secondary vertical damper knee velocity. [E]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.1"/>
+      <Real unit="m/s" min="0.0001" max="100.0" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="c_sv2" valueReference="48" description="Secondary vertical damper slope above the knee. [E]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="10000.0"/>
+      <Real unit="N.s/m" min="0.0" max="10000000.0" start="10000.0"/>
     </ScalarVariable>
     <ScalarVariable name="c_lat" valueReference="49" description="Secondary lateral damper, first slope. [E]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="45000.0"/>
+      <Real unit="N.s/m" min="45.0" max="45000000.0" start="45000.0"/>
     </ScalarVariable>
     <ScalarVariable name="F_lat" valueReference="50" description="Secondary lateral damper blow-off force. [E]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" start="10000.0"/>
+      <Real unit="N" min="10.0" max="10000000.0" start="10000.0"/>
     </ScalarVariable>
     <ScalarVariable name="c_lat2" valueReference="51" description="Secondary lateral damper slope above blow-off. [E]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="10000.0"/>
+      <Real unit="N.s/m" min="0.0" max="10000000.0" start="10000.0"/>
     </ScalarVariable>
     <ScalarVariable name="k_yd" valueReference="52" description="Anti-yaw damper series (Maxwell) stiffness. [S]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" displayUnit="MN/m" start="10000000.0"/>
+      <Real unit="N/m" displayUnit="MN/m" min="10000.0" max="10000000000.0" start="10000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="c_yd" valueReference="53" description="Anti-yaw damper first slope. [S]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="300000.0"/>
+      <Real unit="N.s/m" min="300.0" max="300000000.0" start="300000.0"/>
     </ScalarVariable>
     <ScalarVariable name="F_yd" valueReference="54" description="Anti-yaw damper unloading force. [S]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" start="3000.0"/>
+      <Real unit="N" min="3.0" max="3000000.0" start="3000.0"/>
     </ScalarVariable>
     <ScalarVariable name="c_yd2" valueReference="55" description="Anti-yaw damper slope after unloading. [S]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="20000.0"/>
+      <Real unit="N.s/m" min="20.0" max="20000000.0" start="20000.0"/>
     </ScalarVariable>
     <ScalarVariable name="gap_stop" valueReference="56" description="Lateral bump stop clearance. [E]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.025"/>
+      <Real unit="m" displayUnit="mm" min="0.0" max="1000.0" start="0.025"/>
     </ScalarVariable>
     <ScalarVariable name="k1_stop" valueReference="57" description="Lateral bump stop linear stiffness. [E]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="1000000.0"/>
+      <Real unit="N/m" min="1000.0" max="1000000000.0" start="1000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="k3_stop" valueReference="58" description="Lateral bump stop cubic stiffness (50 kN at 20 mm). [E]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m3" start="3750000000.0"/>
+      <Real unit="N/m3" min="0.0" max="3750000000000.0" start="3750000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="k_ar" valueReference="59" description="Anti-roll bar stiffness per bogie. [E]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/rad" start="2500000.0"/>
+      <Real unit="N.m/rad" min="2500.0" max="2500000000.0" start="2500000.0"/>
     </ScalarVariable>
     <ScalarVariable name="k_tr" valueReference="60" description="Traction rod (body-bogie, longitudinal) stiffness per bogie. [E]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" displayUnit="MN/m" start="8000000.0"/>
+      <Real unit="N/m" displayUnit="MN/m" min="8000.0" max="8000000000.0" start="8000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="k_c" valueReference="61" description="Flexible coupling rotor-pinion torsional stiffness. [E]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/rad" start="2000000.0"/>
+      <Real unit="N.m/rad" min="2000.0" max="2000000000.0" start="2000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="c_c" valueReference="62" description="Flexible coupling torsional damping. [E]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" start="300.0"/>
+      <Real unit="N.m.s/rad" min="0.0" max="300000.0" start="300.0"/>
     </ScalarVariable>
     <ScalarVariable name="k_h" valueReference="63" description="Gearbox hanger rod stiffness. [E]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" displayUnit="MN/m" start="10000000.0"/>
+      <Real unit="N/m" displayUnit="MN/m" min="10000.0" max="10000000000.0" start="10000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="c_h" valueReference="64" description="Gearbox hanger rod damping. [E]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="10000.0"/>
+      <Real unit="N.s/m" min="0.0" max="10000000.0" start="10000.0"/>
     </ScalarVariable>
     <ScalarVariable name="k_gw" valueReference="65" description="Gear-axle restraint torsional stiffness (stiff press fit). [E] vehicle-model.md 40 x k_m rb2^2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/rad" start="3000000000.0"/>
+      <Real unit="N.m/rad" min="3000000.0" max="3000000000000.0" start="3000000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="c_gw" valueReference="66" description="Gear-axle restraint torsional damping (5 %). [E]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" start="9400.0"/>
+      <Real unit="N.m.s/rad" min="0.0" max="9400000.0" start="9400.0"/>
     </ScalarVariable>
     <ScalarVariable name="c_mesh" valueReference="67" description="Gear mesh damping along the line of action. [P] Table 1 (unit read as N.s/m)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="5000.0"/>
+      <Real unit="N.s/m" min="0.0" max="5000000.0" start="5000.0"/>
     </ScalarVariable>
     <ScalarVariable name="backlash" valueReference="68" description="Gear backlash (dead zone of the mesh deflection, total). [P] Table 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0"/>
+      <Real unit="m" displayUnit="mm" min="0.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="phi0" valueReference="69" description="Initial mesh phase (fraction of a base pitch). [E]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0"/>
+      <Real unit="1" min="-1.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="z_p" valueReference="70" description="Pinion teeth. [P] Table 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="29.0"/>
+      <Real unit="1" min="0.029" max="29000.0" start="29.0"/>
     </ScalarVariable>
     <ScalarVariable name="z_g" valueReference="71" description="Gear teeth. [P] Table 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="69.0"/>
+      <Real unit="1" min="0.069" max="69000.0" start="69.0"/>
     </ScalarVariable>
     <ScalarVariable name="x_pin" valueReference="72" description="Pinion profile shift coefficient. [P] Table 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.2"/>
+      <Real unit="1" min="-1.0" max="1.5" start="0.2"/>
     </ScalarVariable>
     <ScalarVariable name="x_gear" valueReference="73" description="Gear profile shift coefficient. [P] Table 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.015"/>
+      <Real unit="1" min="-1.0" max="1.5" start="0.015"/>
     </ScalarVariable>
     <ScalarVariable name="m_n" valueReference="74" description="Normal module. [P] Table 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.007"/>
+      <Real unit="m" displayUnit="mm" min="7e-6" max="7.0" start="0.007"/>
     </ScalarVariable>
     <ScalarVariable name="b_gear" valueReference="75" description="Face width. [P] Table 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.07"/>
+      <Real unit="m" displayUnit="mm" min="7.000000000000001e-5" max="70.0" start="0.07"/>
     </ScalarVariable>
     <ScalarVariable name="beta" valueReference="76" description="Helix angle (20 deg). [P] Table 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.3490658503988659"/>
+      <Real unit="rad" displayUnit="deg" min="0.0003490658503988659" max="349.0658503988659" start="0.3490658503988659"/>
     </ScalarVariable>
     <ScalarVariable name="alpha_n" valueReference="77" description="Normal pressure angle of the basic rack (20 deg). [E] standard rack assumed" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.3490658503988659"/>
+      <Real unit="rad" displayUnit="deg" min="0.0003490658503988659" max="349.0658503988659" start="0.3490658503988659"/>
     </ScalarVariable>
     <ScalarVariable name="E_gear" valueReference="78" description="Young&apos;s modulus of the gears. [P] Table 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" start="200000000000.0"/>
+      <Real unit="Pa" min="200000000.0" max="200000000000000.0" start="200000000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="C_M" valueReference="79" description="ISO 6336-1 correction factor C_M, read as the paper&apos;s &apos;teeth stiffness ratio&apos;. [P] Table 1 / [E] reading" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.8"/>
+      <Real unit="1" min="0.0008" max="800.0" start="0.8"/>
     </ScalarVariable>
     <ScalarVariable name="h_fP" valueReference="80" description="Basic rack dedendum over module. [E] standard rack" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1.25"/>
+      <Real unit="1" min="0.00125" max="1250.0" start="1.25"/>
     </ScalarVariable>
     <ScalarVariable name="lambda" valueReference="81" description="Equivalent conicity of the wheel profile. [M] 0.025-0.15" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.05"/>
+      <Real unit="1" min="0.0" max="1000.0" start="0.05"/>
     </ScalarVariable>
     <ScalarVariable name="R_rail" valueReference="82" description="Rail crown radius (CHN60). [S]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.3"/>
+      <Real unit="m" min="0.0003" max="300.0" start="0.3"/>
     </ScalarVariable>
     <ScalarVariable name="E_wr" valueReference="83" description="Young&apos;s modulus of wheel and rail. [S]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" start="206000000000.0"/>
+      <Real unit="Pa" min="206000000.0" max="206000000000000.0" start="206000000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="nu_wr" valueReference="84" description="Poisson&apos;s ratio of wheel and rail. [S]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.3"/>
+      <Real unit="1" min="0.0" max="1.0" start="0.3"/>
     </ScalarVariable>
     <ScalarVariable name="C11" valueReference="85" description="Kalker coefficient C11 at a/b = 1.27. [S]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="4.561"/>
+      <Real unit="1" min="0.004561" max="4561.0" start="4.561"/>
     </ScalarVariable>
     <ScalarVariable name="C22" valueReference="86" description="Kalker coefficient C22 at a/b = 1.27. [S]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="4.095"/>
+      <Real unit="1" min="0.004095" max="4094.9999999999995" start="4.095"/>
     </ScalarVariable>
     <ScalarVariable name="v_eps" valueReference="87" description="Creepage regularisation speed: creepage = slip / sqrt(V^2 + v_eps^2). [E]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.5"/>
+      <Real unit="m/s" min="0.0005" max="500.0" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="kA_dry" valueReference="88" description="Polach k_A, dry rail. [M] Polach 2005 dry" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1.0"/>
+      <Real unit="1" min="0.0" max="1000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="kS_dry" valueReference="89" description="Polach k_S, dry rail. [M] Polach 2005 dry" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.4"/>
+      <Real unit="1" min="0.0" max="1000.0" start="0.4"/>
     </ScalarVariable>
     <ScalarVariable name="mu0_dry" valueReference="90" description="Polach maximum friction mu0, dry rail. [M] Polach 2005 dry" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.55"/>
+      <Real unit="1" min="0.00055" max="550.0" start="0.55"/>
     </ScalarVariable>
     <ScalarVariable name="A_dry" valueReference="91" description="Polach ratio of limit friction to mu0, dry rail. [M] Polach 2005 dry" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.4"/>
+      <Real unit="1" min="0.0" max="1.0" start="0.4"/>
     </ScalarVariable>
     <ScalarVariable name="B_dry" valueReference="92" description="Polach friction decrease with slip speed, dry rail. [M] Polach 2005 dry" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s/m" start="0.6"/>
+      <Real unit="s/m" min="0.0" max="1000.0" start="0.6"/>
     </ScalarVariable>
     <ScalarVariable name="kA_wet" valueReference="93" description="Polach k_A, wet rail. [M] Polach 2005 wet" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.3"/>
+      <Real unit="1" min="0.0" max="1000.0" start="0.3"/>
     </ScalarVariable>
     <ScalarVariable name="kS_wet" valueReference="94" description="Polach k_S, wet rail. [M] Polach 2005 wet" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.1"/>
+      <Real unit="1" min="0.0" max="1000.0" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="mu0_wet" valueReference="95" description="Polach maximum friction mu0, wet rail. [M] Polach 2005 wet" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.3"/>
+      <Real unit="1" min="0.0003" max="300.0" start="0.3"/>
     </ScalarVariable>
     <ScalarVariable name="A_wet" valueReference="96" description="Polach ratio of limit friction to mu0, wet rail. [M] Polach 2005 wet" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.4"/>
+      <Real unit="1" min="0.0" max="1.0" start="0.4"/>
     </ScalarVariable>
     <ScalarVariable name="B_wet" valueReference="97" description="Polach friction decrease with slip speed, wet rail. [M] Polach 2005 wet" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s/m" start="0.2"/>
+      <Real unit="s/m" min="0.0" max="1000.0" start="0.2"/>
     </ScalarVariable>
     <ScalarVariable name="res_a" valueReference="98" description="Running resistance Eq. (15), constant term, N per tonne. [P]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/t" start="8.63"/>
+      <Real unit="N/t" min="0.0" max="8630.0" start="8.63"/>
     </ScalarVariable>
     <ScalarVariable name="res_b" valueReference="99" description="Running resistance Eq. (15), linear term, N per tonne per km/h. [P]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.h/(t.km)" start="0.07295"/>
+      <Real unit="N.h/(t.km)" min="0.0" max="1000.0" start="0.07295"/>
     </ScalarVariable>
     <ScalarVariable name="res_c" valueReference="100" description="Running resistance Eq. (15), quadratic term, N per tonne per (km/h)^2. [P]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.h2/(t.km2)" start="0.00112"/>
+      <Real unit="N.h2/(t.km2)" min="0.0" max="1000.0" start="0.00112"/>
     </ScalarVariable>
     <ScalarVariable name="g" valueReference="101" description="Gravitational acceleration. [S]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" start="9.81"/>
+      <Real unit="m/s2" min="0.009810000000000001" max="9810.0" start="9.81"/>
     </ScalarVariable>
-    <ScalarVariable name="v0" valueReference="102" description="Initial forward speed of the whole car (all bodies, wheels rolling without creep, drive train turning accordingly), m/s; 0 = start at rest as in the paper. [E]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" displayUnit="km/h" start="0.0"/>
+    <ScalarVariable name="v0" valueReference="102" description="Initial forward speed of the whole car (all bodies, wheels rolling without creep, drive train turning accordingly), m/s; 0 = start at rest as in the paper; within +-125 m/s (450 km/h, beyond any service speed). [E]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" displayUnit="km/h" min="-125.0" max="125.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="h_int" valueReference="103" description="Fixed internal RK4 step of the integrator, s. [E] vehicle-model.md section 10: 5e-5 s keeps the 1.6 kHz pinion-on-mesh mode accurate (12 steps a period) and the creep law stable; 2e-5 s gives the same results to 1e-5" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" displayUnit="us" start="5e-5"/>
+      <Real unit="s" displayUnit="us" min="1e-6" max="0.001" start="5e-5"/>
     </ScalarVariable>
     <ScalarVariable name="T_m1" valueReference="104" description="Motor 1 air-gap torque on its rotor, N.m, positive = traction (acts -T_m about +y on the rotor, +T_m on the bogie frame)" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
@@ -729,222 +729,222 @@
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="multirate" valueReference="0" description="Integrator: 1 = multirate RK4 (drive trains at h_int, everything else at 2 h_int, contact torque on the spins linearised over the slow step), 0 = single-rate RK4 of all 66 DOF at h_int. [E]" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+      <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="adhesion" valueReference="1" description="Rail condition of the Polach creep law: 0 = dry, 1 = wet. [M] Polach 2005 parameter sets" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="0"/>
+      <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="109"/>
-      <Unknown index="110"/>
-      <Unknown index="111"/>
-      <Unknown index="112"/>
-      <Unknown index="113"/>
-      <Unknown index="114"/>
-      <Unknown index="115"/>
-      <Unknown index="116"/>
-      <Unknown index="117"/>
-      <Unknown index="118"/>
-      <Unknown index="119"/>
-      <Unknown index="120"/>
-      <Unknown index="121"/>
-      <Unknown index="122"/>
-      <Unknown index="123"/>
-      <Unknown index="124"/>
-      <Unknown index="125"/>
-      <Unknown index="126"/>
-      <Unknown index="127"/>
-      <Unknown index="128"/>
-      <Unknown index="129"/>
-      <Unknown index="130"/>
-      <Unknown index="131"/>
-      <Unknown index="132"/>
-      <Unknown index="133"/>
-      <Unknown index="134"/>
-      <Unknown index="135"/>
-      <Unknown index="136"/>
-      <Unknown index="137"/>
-      <Unknown index="138"/>
-      <Unknown index="139"/>
-      <Unknown index="140"/>
-      <Unknown index="141"/>
-      <Unknown index="142"/>
-      <Unknown index="143"/>
-      <Unknown index="144"/>
-      <Unknown index="145"/>
-      <Unknown index="146"/>
-      <Unknown index="147"/>
-      <Unknown index="148"/>
-      <Unknown index="149"/>
-      <Unknown index="150"/>
-      <Unknown index="151"/>
-      <Unknown index="152"/>
-      <Unknown index="153"/>
-      <Unknown index="154"/>
-      <Unknown index="155"/>
-      <Unknown index="156"/>
-      <Unknown index="157"/>
-      <Unknown index="158"/>
-      <Unknown index="159"/>
-      <Unknown index="160"/>
-      <Unknown index="161"/>
-      <Unknown index="162"/>
-      <Unknown index="163"/>
-      <Unknown index="164"/>
-      <Unknown index="165"/>
-      <Unknown index="166"/>
-      <Unknown index="167"/>
-      <Unknown index="168"/>
-      <Unknown index="169"/>
-      <Unknown index="170"/>
-      <Unknown index="171"/>
-      <Unknown index="172"/>
-      <Unknown index="173"/>
-      <Unknown index="174"/>
-      <Unknown index="175"/>
-      <Unknown index="176"/>
-      <Unknown index="177"/>
-      <Unknown index="178"/>
-      <Unknown index="179"/>
-      <Unknown index="180"/>
-      <Unknown index="181"/>
-      <Unknown index="182"/>
-      <Unknown index="183"/>
-      <Unknown index="184"/>
-      <Unknown index="185"/>
-      <Unknown index="186"/>
-      <Unknown index="187"/>
-      <Unknown index="188"/>
-      <Unknown index="189"/>
-      <Unknown index="190"/>
-      <Unknown index="191"/>
-      <Unknown index="192"/>
-      <Unknown index="193"/>
-      <Unknown index="194"/>
-      <Unknown index="195"/>
-      <Unknown index="196"/>
-      <Unknown index="197"/>
-      <Unknown index="198"/>
-      <Unknown index="199"/>
-      <Unknown index="200"/>
-      <Unknown index="201"/>
-      <Unknown index="202"/>
-      <Unknown index="203"/>
-      <Unknown index="204"/>
-      <Unknown index="205"/>
-      <Unknown index="206"/>
-      <Unknown index="207"/>
-      <Unknown index="208"/>
-      <Unknown index="209"/>
-      <Unknown index="210"/>
-      <Unknown index="211"/>
+      <Unknown index="109" dependencies="" dependenciesKind=""/>
+      <Unknown index="110" dependencies="" dependenciesKind=""/>
+      <Unknown index="111" dependencies="" dependenciesKind=""/>
+      <Unknown index="112" dependencies="" dependenciesKind=""/>
+      <Unknown index="113" dependencies="" dependenciesKind=""/>
+      <Unknown index="114" dependencies="" dependenciesKind=""/>
+      <Unknown index="115" dependencies="" dependenciesKind=""/>
+      <Unknown index="116" dependencies="" dependenciesKind=""/>
+      <Unknown index="117" dependencies="" dependenciesKind=""/>
+      <Unknown index="118" dependencies="" dependenciesKind=""/>
+      <Unknown index="119" dependencies="" dependenciesKind=""/>
+      <Unknown index="120" dependencies="" dependenciesKind=""/>
+      <Unknown index="121" dependencies="" dependenciesKind=""/>
+      <Unknown index="122" dependencies="" dependenciesKind=""/>
+      <Unknown index="123" dependencies="" dependenciesKind=""/>
+      <Unknown index="124" dependencies="" dependenciesKind=""/>
+      <Unknown index="125" dependencies="" dependenciesKind=""/>
+      <Unknown index="126" dependencies="" dependenciesKind=""/>
+      <Unknown index="127" dependencies="" dependenciesKind=""/>
+      <Unknown index="128" dependencies="" dependenciesKind=""/>
+      <Unknown index="129" dependencies="" dependenciesKind=""/>
+      <Unknown index="130" dependencies="" dependenciesKind=""/>
+      <Unknown index="131" dependencies="" dependenciesKind=""/>
+      <Unknown index="132" dependencies="" dependenciesKind=""/>
+      <Unknown index="133" dependencies="" dependenciesKind=""/>
+      <Unknown index="134" dependencies="" dependenciesKind=""/>
+      <Unknown index="135" dependencies="" dependenciesKind=""/>
+      <Unknown index="136" dependencies="" dependenciesKind=""/>
+      <Unknown index="137" dependencies="" dependenciesKind=""/>
+      <Unknown index="138" dependencies="" dependenciesKind=""/>
+      <Unknown index="139" dependencies="" dependenciesKind=""/>
+      <Unknown index="140" dependencies="" dependenciesKind=""/>
+      <Unknown index="141" dependencies="" dependenciesKind=""/>
+      <Unknown index="142" dependencies="" dependenciesKind=""/>
+      <Unknown index="143" dependencies="" dependenciesKind=""/>
+      <Unknown index="144" dependencies="" dependenciesKind=""/>
+      <Unknown index="145" dependencies="" dependenciesKind=""/>
+      <Unknown index="146" dependencies="" dependenciesKind=""/>
+      <Unknown index="147" dependencies="" dependenciesKind=""/>
+      <Unknown index="148" dependencies="" dependenciesKind=""/>
+      <Unknown index="149" dependencies="" dependenciesKind=""/>
+      <Unknown index="150" dependencies="" dependenciesKind=""/>
+      <Unknown index="151" dependencies="" dependenciesKind=""/>
+      <Unknown index="152" dependencies="" dependenciesKind=""/>
+      <Unknown index="153" dependencies="" dependenciesKind=""/>
+      <Unknown index="154" dependencies="" dependenciesKind=""/>
+      <Unknown index="155" dependencies="" dependenciesKind=""/>
+      <Unknown index="156" dependencies="" dependenciesKind=""/>
+      <Unknown index="157" dependencies="" dependenciesKind=""/>
+      <Unknown index="158" dependencies="" dependenciesKind=""/>
+      <Unknown index="159" dependencies="" dependenciesKind=""/>
+      <Unknown index="160" dependencies="" dependenciesKind=""/>
+      <Unknown index="161" dependencies="" dependenciesKind=""/>
+      <Unknown index="162" dependencies="" dependenciesKind=""/>
+      <Unknown index="163" dependencies="" dependenciesKind=""/>
+      <Unknown index="164" dependencies="" dependenciesKind=""/>
+      <Unknown index="165" dependencies="" dependenciesKind=""/>
+      <Unknown index="166" dependencies="" dependenciesKind=""/>
+      <Unknown index="167" dependencies="" dependenciesKind=""/>
+      <Unknown index="168" dependencies="" dependenciesKind=""/>
+      <Unknown index="169" dependencies="" dependenciesKind=""/>
+      <Unknown index="170" dependencies="" dependenciesKind=""/>
+      <Unknown index="171" dependencies="" dependenciesKind=""/>
+      <Unknown index="172" dependencies="" dependenciesKind=""/>
+      <Unknown index="173" dependencies="" dependenciesKind=""/>
+      <Unknown index="174" dependencies="" dependenciesKind=""/>
+      <Unknown index="175" dependencies="" dependenciesKind=""/>
+      <Unknown index="176" dependencies="" dependenciesKind=""/>
+      <Unknown index="177" dependencies="" dependenciesKind=""/>
+      <Unknown index="178" dependencies="" dependenciesKind=""/>
+      <Unknown index="179" dependencies="" dependenciesKind=""/>
+      <Unknown index="180" dependencies="" dependenciesKind=""/>
+      <Unknown index="181" dependencies="" dependenciesKind=""/>
+      <Unknown index="182" dependencies="" dependenciesKind=""/>
+      <Unknown index="183" dependencies="" dependenciesKind=""/>
+      <Unknown index="184" dependencies="" dependenciesKind=""/>
+      <Unknown index="185" dependencies="" dependenciesKind=""/>
+      <Unknown index="186" dependencies="" dependenciesKind=""/>
+      <Unknown index="187" dependencies="" dependenciesKind=""/>
+      <Unknown index="188" dependencies="" dependenciesKind=""/>
+      <Unknown index="189" dependencies="" dependenciesKind=""/>
+      <Unknown index="190" dependencies="" dependenciesKind=""/>
+      <Unknown index="191" dependencies="" dependenciesKind=""/>
+      <Unknown index="192" dependencies="" dependenciesKind=""/>
+      <Unknown index="193" dependencies="" dependenciesKind=""/>
+      <Unknown index="194" dependencies="" dependenciesKind=""/>
+      <Unknown index="195" dependencies="" dependenciesKind=""/>
+      <Unknown index="196" dependencies="" dependenciesKind=""/>
+      <Unknown index="197" dependencies="" dependenciesKind=""/>
+      <Unknown index="198" dependencies="" dependenciesKind=""/>
+      <Unknown index="199" dependencies="" dependenciesKind=""/>
+      <Unknown index="200" dependencies="" dependenciesKind=""/>
+      <Unknown index="201" dependencies="" dependenciesKind=""/>
+      <Unknown index="202" dependencies="" dependenciesKind=""/>
+      <Unknown index="203" dependencies="" dependenciesKind=""/>
+      <Unknown index="204" dependencies="" dependenciesKind=""/>
+      <Unknown index="205" dependencies="" dependenciesKind=""/>
+      <Unknown index="206" dependencies="" dependenciesKind=""/>
+      <Unknown index="207" dependencies="" dependenciesKind=""/>
+      <Unknown index="208" dependencies="" dependenciesKind=""/>
+      <Unknown index="209" dependencies="" dependenciesKind=""/>
+      <Unknown index="210" dependencies="" dependenciesKind=""/>
+      <Unknown index="211" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="109"/>
-      <Unknown index="110"/>
-      <Unknown index="111"/>
-      <Unknown index="112"/>
-      <Unknown index="113"/>
-      <Unknown index="114"/>
-      <Unknown index="115"/>
-      <Unknown index="116"/>
-      <Unknown index="117"/>
-      <Unknown index="118"/>
-      <Unknown index="119"/>
-      <Unknown index="120"/>
-      <Unknown index="121"/>
-      <Unknown index="122"/>
-      <Unknown index="123"/>
-      <Unknown index="124"/>
-      <Unknown index="125"/>
-      <Unknown index="126"/>
-      <Unknown index="127"/>
-      <Unknown index="128"/>
-      <Unknown index="129"/>
-      <Unknown index="130"/>
-      <Unknown index="131"/>
-      <Unknown index="132"/>
-      <Unknown index="133"/>
-      <Unknown index="134"/>
-      <Unknown index="135"/>
-      <Unknown index="136"/>
-      <Unknown index="137"/>
-      <Unknown index="138"/>
-      <Unknown index="139"/>
-      <Unknown index="140"/>
-      <Unknown index="141"/>
-      <Unknown index="142"/>
-      <Unknown index="143"/>
-      <Unknown index="144"/>
-      <Unknown index="145"/>
-      <Unknown index="146"/>
-      <Unknown index="147"/>
-      <Unknown index="148"/>
-      <Unknown index="149"/>
-      <Unknown index="150"/>
-      <Unknown index="151"/>
-      <Unknown index="152"/>
-      <Unknown index="153"/>
-      <Unknown index="154"/>
-      <Unknown index="155"/>
-      <Unknown index="156"/>
-      <Unknown index="157"/>
-      <Unknown index="158"/>
-      <Unknown index="159"/>
-      <Unknown index="160"/>
-      <Unknown index="161"/>
-      <Unknown index="162"/>
-      <Unknown index="163"/>
-      <Unknown index="164"/>
-      <Unknown index="165"/>
-      <Unknown index="166"/>
-      <Unknown index="167"/>
-      <Unknown index="168"/>
-      <Unknown index="169"/>
-      <Unknown index="170"/>
-      <Unknown index="171"/>
-      <Unknown index="172"/>
-      <Unknown index="173"/>
-      <Unknown index="174"/>
-      <Unknown index="175"/>
-      <Unknown index="176"/>
-      <Unknown index="177"/>
-      <Unknown index="178"/>
-      <Unknown index="179"/>
-      <Unknown index="180"/>
-      <Unknown index="181"/>
-      <Unknown index="182"/>
-      <Unknown index="183"/>
-      <Unknown index="184"/>
-      <Unknown index="185"/>
-      <Unknown index="186"/>
-      <Unknown index="187"/>
-      <Unknown index="188"/>
-      <Unknown index="189"/>
-      <Unknown index="190"/>
-      <Unknown index="191"/>
-      <Unknown index="192"/>
-      <Unknown index="193"/>
-      <Unknown index="194"/>
-      <Unknown index="195"/>
-      <Unknown index="196"/>
-      <Unknown index="197"/>
-      <Unknown index="198"/>
-      <Unknown index="199"/>
-      <Unknown index="200"/>
-      <Unknown index="201"/>
-      <Unknown index="202"/>
-      <Unknown index="203"/>
-      <Unknown index="204"/>
-      <Unknown index="205"/>
-      <Unknown index="206"/>
-      <Unknown index="207"/>
-      <Unknown index="208"/>
-      <Unknown index="209"/>
-      <Unknown index="210"/>
-      <Unknown index="211"/>
+      <Unknown index="109" dependencies="103" dependenciesKind="dependent"/>
+      <Unknown index="110" dependencies="" dependenciesKind=""/>
+      <Unknown index="111" dependencies="103" dependenciesKind="dependent"/>
+      <Unknown index="112" dependencies="" dependenciesKind=""/>
+      <Unknown index="113" dependencies="" dependenciesKind=""/>
+      <Unknown index="114" dependencies="" dependenciesKind=""/>
+      <Unknown index="115" dependencies="" dependenciesKind=""/>
+      <Unknown index="116" dependencies="103" dependenciesKind="dependent"/>
+      <Unknown index="117" dependencies="103" dependenciesKind="dependent"/>
+      <Unknown index="118" dependencies="103" dependenciesKind="dependent"/>
+      <Unknown index="119" dependencies="103" dependenciesKind="dependent"/>
+      <Unknown index="120" dependencies="103" dependenciesKind="dependent"/>
+      <Unknown index="121" dependencies="103" dependenciesKind="dependent"/>
+      <Unknown index="122" dependencies="103" dependenciesKind="dependent"/>
+      <Unknown index="123" dependencies="103" dependenciesKind="dependent"/>
+      <Unknown index="124" dependencies="1 18 22 26 30 32 33 35 83 84 85 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="125" dependencies="1 18 22 26 30 32 33 35 83 84 85 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="126" dependencies="1 18 22 26 30 32 33 35 83 84 85 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="127" dependencies="1 18 22 26 30 32 33 35 83 84 85 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="128" dependencies="1 18 22 26 30 32 33 35 83 84 85 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="129" dependencies="1 18 22 26 30 32 33 35 83 84 85 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="130" dependencies="1 18 22 26 30 32 33 35 83 84 85 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="131" dependencies="1 18 22 26 30 32 33 35 83 84 85 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="132" dependencies="" dependenciesKind=""/>
+      <Unknown index="133" dependencies="" dependenciesKind=""/>
+      <Unknown index="134" dependencies="" dependenciesKind=""/>
+      <Unknown index="135" dependencies="" dependenciesKind=""/>
+      <Unknown index="136" dependencies="" dependenciesKind=""/>
+      <Unknown index="137" dependencies="" dependenciesKind=""/>
+      <Unknown index="138" dependencies="" dependenciesKind=""/>
+      <Unknown index="139" dependencies="" dependenciesKind=""/>
+      <Unknown index="140" dependencies="" dependenciesKind=""/>
+      <Unknown index="141" dependencies="" dependenciesKind=""/>
+      <Unknown index="142" dependencies="" dependenciesKind=""/>
+      <Unknown index="143" dependencies="" dependenciesKind=""/>
+      <Unknown index="144" dependencies="" dependenciesKind=""/>
+      <Unknown index="145" dependencies="" dependenciesKind=""/>
+      <Unknown index="146" dependencies="" dependenciesKind=""/>
+      <Unknown index="147" dependencies="" dependenciesKind=""/>
+      <Unknown index="148" dependencies="" dependenciesKind=""/>
+      <Unknown index="149" dependencies="" dependenciesKind=""/>
+      <Unknown index="150" dependencies="" dependenciesKind=""/>
+      <Unknown index="151" dependencies="" dependenciesKind=""/>
+      <Unknown index="152" dependencies="" dependenciesKind=""/>
+      <Unknown index="153" dependencies="" dependenciesKind=""/>
+      <Unknown index="154" dependencies="" dependenciesKind=""/>
+      <Unknown index="155" dependencies="" dependenciesKind=""/>
+      <Unknown index="156" dependencies="" dependenciesKind=""/>
+      <Unknown index="157" dependencies="" dependenciesKind=""/>
+      <Unknown index="158" dependencies="" dependenciesKind=""/>
+      <Unknown index="159" dependencies="" dependenciesKind=""/>
+      <Unknown index="160" dependencies="70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="161" dependencies="70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="162" dependencies="70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="163" dependencies="70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="164" dependencies="" dependenciesKind=""/>
+      <Unknown index="165" dependencies="" dependenciesKind=""/>
+      <Unknown index="166" dependencies="" dependenciesKind=""/>
+      <Unknown index="167" dependencies="" dependenciesKind=""/>
+      <Unknown index="168" dependencies="" dependenciesKind=""/>
+      <Unknown index="169" dependencies="" dependenciesKind=""/>
+      <Unknown index="170" dependencies="" dependenciesKind=""/>
+      <Unknown index="171" dependencies="" dependenciesKind=""/>
+      <Unknown index="172" dependencies="" dependenciesKind=""/>
+      <Unknown index="173" dependencies="" dependenciesKind=""/>
+      <Unknown index="174" dependencies="" dependenciesKind=""/>
+      <Unknown index="175" dependencies="" dependenciesKind=""/>
+      <Unknown index="176" dependencies="" dependenciesKind=""/>
+      <Unknown index="177" dependencies="" dependenciesKind=""/>
+      <Unknown index="178" dependencies="" dependenciesKind=""/>
+      <Unknown index="179" dependencies="" dependenciesKind=""/>
+      <Unknown index="180" dependencies="" dependenciesKind=""/>
+      <Unknown index="181" dependencies="" dependenciesKind=""/>
+      <Unknown index="182" dependencies="" dependenciesKind=""/>
+      <Unknown index="183" dependencies="" dependenciesKind=""/>
+      <Unknown index="184" dependencies="" dependenciesKind=""/>
+      <Unknown index="185" dependencies="" dependenciesKind=""/>
+      <Unknown index="186" dependencies="" dependenciesKind=""/>
+      <Unknown index="187" dependencies="" dependenciesKind=""/>
+      <Unknown index="188" dependencies="18 102" dependenciesKind="dependent dependent"/>
+      <Unknown index="189" dependencies="18 102" dependenciesKind="dependent dependent"/>
+      <Unknown index="190" dependencies="18 102" dependenciesKind="dependent dependent"/>
+      <Unknown index="191" dependencies="18 102" dependenciesKind="dependent dependent"/>
+      <Unknown index="192" dependencies="15 16 18 22 32 33 35 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="193" dependencies="15 16 18 22 32 33 35 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="194" dependencies="15 16 18 22 32 33 35 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="195" dependencies="15 16 18 22 32 33 35 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="196" dependencies="15 16 18 22 32 33 35 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="197" dependencies="15 16 18 22 32 33 35 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="198" dependencies="15 16 18 22 32 33 35 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="199" dependencies="15 16 18 22 32 33 35 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="200" dependencies="" dependenciesKind=""/>
+      <Unknown index="201" dependencies="" dependenciesKind=""/>
+      <Unknown index="202" dependencies="" dependenciesKind=""/>
+      <Unknown index="203" dependencies="" dependenciesKind=""/>
+      <Unknown index="204" dependencies="" dependenciesKind=""/>
+      <Unknown index="205" dependencies="" dependenciesKind=""/>
+      <Unknown index="206" dependencies="" dependenciesKind=""/>
+      <Unknown index="207" dependencies="" dependenciesKind=""/>
+      <Unknown index="208" dependencies="103" dependenciesKind="dependent"/>
+      <Unknown index="209" dependencies="" dependenciesKind=""/>
+      <Unknown index="210" dependencies="" dependenciesKind=""/>
+      <Unknown index="211" dependencies="" dependenciesKind=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -175,6 +175,22 @@ fn check_reals<M: Model>(values: &Values, indices: &[usize]) -> Result<(), Model
     Ok(())
 }
 
+/// The first integer parameter outside its declared `min`/`max`, as an error naming it.
+fn check_integers<M: Model>(values: &Values) -> Result<(), ModelError> {
+    for (v, &n) in M::integers().iter().zip(&values.integers) {
+        let (lo, hi) = (v.min.unwrap_or(f64::MIN), v.max.unwrap_or(f64::MAX));
+        if v.causality != crate::Causality::Parameter || (lo..=hi).contains(&f64::from(n)) {
+            continue;
+        }
+        return Err(ModelError::Parameter {
+            name: v.name,
+            value: n.to_string(),
+            expected: format!("an integer in [{lo}, {hi}] (the declared min/max)"),
+        });
+    }
+    Ok(())
+}
+
 /// A saved FMU state (`fmi2FMUstate` points at one of these).
 #[derive(Clone)]
 #[repr(C)]
@@ -223,6 +239,10 @@ pub struct Instance<M: Model> {
     real_inputs: Vec<usize>,
     /// Value references of the real parameters, checked at initialisation.
     real_parameters: Vec<usize>,
+    /// In Initialization Mode, the model initialised from the values set so far, and its
+    /// values (outputs and calculated parameters), which the getters serve; a setter
+    /// clears it, and `fmi2ExitInitializationMode` takes it over.
+    preview: Option<Box<(M, Values)>>,
 }
 
 impl<M: Model> Instance<M> {
@@ -266,6 +286,7 @@ impl<M: Model> Instance<M> {
             resources,
             real_inputs: indices::<M>(crate::Causality::Input),
             real_parameters: indices::<M>(crate::Causality::Parameter),
+            preview: None,
         })
     }
 
@@ -367,20 +388,32 @@ impl<M: Model> Instance<M> {
     pub fn exit_initialization_mode(&mut self) -> Result<(), CallError> {
         const F: &str = "fmi2ExitInitializationMode";
         self.enter(F)?;
-        self.check_finite(F, &self.real_parameters)?;
+        let (model, values) = match self.preview.take() {
+            Some(p) => *p,
+            None => self
+                .initialized(F)
+                .map_err(|error| CallError::Model { function: F, error })?,
+        };
+        self.model = model;
+        self.values = values;
+        self.state = State::StepComplete;
+        Ok(())
+    }
+
+    /// The model initialised at the start time from the values set so far, and its values.
+    fn initialized(&self, function: &'static str) -> Result<(M, Values), ModelError> {
+        check_reals::<M>(&self.values, &self.real_parameters)?;
+        check_integers::<M>(&self.values)?;
         let ctx = Context {
             log: &self.logger,
             resources: self.resources.as_deref(),
         };
         let mut model = M::new();
         let mut values = self.values.clone();
-        model
-            .initialize(&mut values, self.start_time, &ctx)
-            .map_err(|error| CallError::Model { function: F, error })?;
-        self.model = model;
-        self.values = values;
-        self.state = State::StepComplete;
-        Ok(())
+        self.logger
+            .call(|| format!("{function}: initialising {}", M::INFO.model_identifier));
+        model.initialize(&mut values, self.start_time, &ctx)?;
+        Ok((model, values))
     }
 
     pub fn terminate(&mut self) -> Result<(), CallError> {
@@ -403,6 +436,7 @@ impl<M: Model> Instance<M> {
         self.stop_time = None;
         self.values = values;
         self.model = M::new();
+        self.preview = None;
         Ok(())
     }
 
@@ -439,10 +473,30 @@ impl<M: Model> Instance<M> {
         for &vr in vrs {
             Self::lookup(function, kind, vr)?;
         }
-        if self.state != State::Instantiated && self.state != State::InitializationMode {
-            self.model.refresh(&mut self.values, kind, vrs);
-        }
-        let src = column(&self.values);
+        let computed = |vr: &u32| {
+            !matches!(
+                Self::table(kind)[*vr as usize].causality,
+                crate::Causality::Parameter | crate::Causality::Input
+            )
+        };
+        let values = if self.state == State::InitializationMode && vrs.iter().any(computed) {
+            if self.preview.is_none() {
+                let p = self.initialized(function).map_err(|e| CallError::Invalid {
+                    function,
+                    message: format!("the initial values cannot be computed yet: {e}"),
+                })?;
+                self.preview = Some(Box::new(p));
+            }
+            let p = self.preview.as_deref_mut().expect("computed above");
+            p.0.refresh(&mut p.1, kind, vrs);
+            &p.1
+        } else {
+            if self.state != State::InitializationMode {
+                self.model.refresh(&mut self.values, kind, vrs);
+            }
+            &self.values
+        };
+        let src = column(values);
         if let Some(&vr) = vrs.iter().find(|&&vr| !src[vr as usize].finite()) {
             let v = &Self::table(kind)[vr as usize];
             return Err(CallError::Model {
@@ -490,6 +544,7 @@ impl<M: Model> Instance<M> {
                 });
             }
         }
+        self.preview = None;
         let dst = column(&mut self.values);
         for (k, &vr) in vrs.iter().enumerate() {
             dst[vr as usize] = value(k);
@@ -564,6 +619,7 @@ impl<M: Model> Instance<M> {
         self.stop_time = s.stop_time;
         self.values.clone_from(&s.values);
         self.model = s.model.clone();
+        self.preview = None;
     }
 
     /// Serializes a snapshot to bytes.
@@ -658,7 +714,9 @@ impl<M: Model> Instance<M> {
                 )
             })
             .collect();
-        check_reals::<M>(&values, &settable).map_err(|e| StateError::Malformed(e.to_string()))?;
+        check_reals::<M>(&values, &settable)
+            .and_then(|()| check_integers::<M>(&values))
+            .map_err(|e| StateError::Malformed(e.to_string()))?;
         let mut model = M::new();
         model.load(&mut r, &values)?;
         r.finish()?;

@@ -26,6 +26,7 @@ pub mod logger;
 pub mod model;
 pub mod params_file;
 pub mod serial;
+pub mod structure;
 pub mod types;
 pub mod units;
 pub mod variables;

@@ -5,11 +5,18 @@ use crate::guid::guid;
 use crate::logger::LOG_CATEGORIES;
 use crate::model::Model;
 use crate::units::{UNITS, unit};
-use crate::variables::{Causality, Initial, Start, Variable};
+use crate::variables::{Causality, Start, Variable};
 use quick_xml::Writer;
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 
 type W = Writer<Vec<u8>>;
+
+/// `generationTool`: this layer and its version.
+pub const GENERATION_TOOL: &str = concat!(
+    "traction-drive-fmu fmi2 export layer ",
+    env!("CARGO_PKG_VERSION"),
+    " (Rust)"
+);
 
 fn num(x: f64) -> String {
     format!("{x:?}")
@@ -107,7 +114,7 @@ pub fn model_description<M: Model>() -> Result<String, String> {
             ("version", info.version.into()),
             ("copyright", info.copyright.into()),
             ("license", info.license.into()),
-            ("generationTool", "fmi2 export layer (Rust)".into()),
+            ("generationTool", GENERATION_TOOL.into()),
             ("variableNamingConvention", "flat".into()),
             ("numberOfEventIndicators", "0".into()),
         ],
@@ -211,11 +218,15 @@ pub fn model_description<M: Model>() -> Result<String, String> {
         if let Some(d) = v.display_unit {
             ta.push(("displayUnit", d.to_string()));
         }
+        let bound = |x: f64| match v.kind {
+            crate::Kind::Integer => format!("{}", x as i64),
+            _ => num(x),
+        };
         if let Some(m) = v.min {
-            ta.push(("min", num(m)));
+            ta.push(("min", bound(m)));
         }
         if let Some(m) = v.max {
-            ta.push(("max", num(m)));
+            ta.push(("max", bound(m)));
         }
         match v.start {
             Start::Real(x) => ta.push(("start", num(x))),
@@ -228,32 +239,33 @@ pub fn model_description<M: Model>() -> Result<String, String> {
     }
     end(&mut w, "ModelVariables");
 
+    let structure = crate::structure::derive::<M>()?;
     start(&mut w, "ModelStructure", &[]);
-    let outputs: Vec<usize> = vars
-        .iter()
-        .enumerate()
-        .filter(|(_, (_, v))| v.causality == Causality::Output)
-        .map(|(i, _)| i + 1)
-        .collect();
-    start(&mut w, "Outputs", &[]);
-    for i in &outputs {
-        empty(&mut w, "Unknown", &[("index", i.to_string())]);
+    for (element, unknowns) in [
+        ("Outputs", &structure.outputs),
+        ("InitialUnknowns", &structure.initial_unknowns),
+    ] {
+        start(&mut w, element, &[]);
+        for u in unknowns {
+            let list = |f: &dyn Fn(usize) -> String| {
+                u.dependencies
+                    .iter()
+                    .map(|&d| f(d))
+                    .collect::<Vec<_>>()
+                    .join(" ")
+            };
+            empty(
+                &mut w,
+                "Unknown",
+                &[
+                    ("index", u.index.to_string()),
+                    ("dependencies", list(&|d| d.to_string())),
+                    ("dependenciesKind", list(&|_| "dependent".into())),
+                ],
+            );
+        }
+        end(&mut w, element);
     }
-    end(&mut w, "Outputs");
-    let initial: Vec<usize> = vars
-        .iter()
-        .enumerate()
-        .filter(|(_, (_, v))| {
-            (v.causality == Causality::Output && v.initial != Some(Initial::Exact))
-                || v.causality == Causality::CalculatedParameter
-        })
-        .map(|(i, _)| i + 1)
-        .collect();
-    start(&mut w, "InitialUnknowns", &[]);
-    for i in &initial {
-        empty(&mut w, "Unknown", &[("index", i.to_string())]);
-    }
-    end(&mut w, "InitialUnknowns");
     end(&mut w, "ModelStructure");
     end(&mut w, "fmiModelDescription");
     let mut s = String::from_utf8(w.into_inner()).expect("UTF-8");

@@ -148,7 +148,11 @@ fn model_description_lists_outputs_and_units() {
         xml.contains(r#"<Unit name="s">"#) && !xml.contains(r#"<Unit name="Hz">"#),
         "only used units"
     );
-    assert!(xml.contains(r#"<Outputs>"#) && xml.contains(r#"<Unknown index="3"/>"#));
+    assert!(
+        xml.contains(r#"<Outputs>"#)
+            && xml.contains(r#"<Unknown index="3" dependencies="" dependenciesKind=""/>"#),
+        "the lag has no direct feedthrough"
+    );
     assert!(xml.find("<UnitDefinitions>").unwrap() < xml.find("<LogCategories>").unwrap());
     assert!(xml.find("<LogCategories>").unwrap() < xml.find("<ModelVariables>").unwrap());
 }

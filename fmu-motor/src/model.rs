@@ -148,13 +148,6 @@ impl Config {
         let llr = v[R::Llr];
         let lm = v[R::Lm];
         let pole_pairs = v[I::n_p];
-        if !(1..=20).contains(&pole_pairs) {
-            return Err(ModelError::Parameter {
-                name: "n_p",
-                value: pole_pairs.to_string(),
-                expected: "an integer in [1, 20]".into(),
-            });
-        }
         let machine = MachineParams::new(rs, rr, lm + lls, lm + llr, lm, f64::from(pole_pairs));
         let ts = v[R::Ts];
         let psi_ref = v[R::psi_ref];
@@ -209,22 +202,7 @@ impl Config {
             guard_zone: envelope.current_max
                 - 2.0 * magnitude(vectors[1]) * ts / (sigma * machine.ls),
         };
-        let mode = v[I::control_mode];
-        if !(0..=1).contains(&mode) {
-            return Err(ModelError::Parameter {
-                name: "control_mode",
-                value: mode.to_string(),
-                expected: "0 (speed) or 1 (torque)".into(),
-            });
-        }
         let n_grid = v[I::n_grid_motors];
-        if n_grid < 1 {
-            return Err(ModelError::Parameter {
-                name: "n_grid_motors",
-                value: n_grid.to_string(),
-                expected: "an integer >= 1".into(),
-            });
-        }
         let grid = Grid {
             eta_g: v[R::eta_g],
             eta_m: v[R::eta_M],
@@ -239,7 +217,7 @@ impl Config {
             dtc,
             inv_rs: 1.0 / rs,
             lumped: v[B::lumped_mechanics],
-            torque_mode: mode == 1,
+            torque_mode: v[I::control_mode] == 1,
             inertia: v[R::J],
             damping: v[R::D],
             grid,
@@ -523,10 +501,10 @@ impl fmi2::Model for TractionMotor {
         model_name: "TractionMotor",
         model_identifier: "TractionMotor",
         description: "High-speed train traction motor: dq induction machine (Eqs. 4-7), two-level VSI (U0..U7, Eq. 8), direct torque control with speed PI (Eqs. 13-14), grid power (Eq. 12)",
-        author: "traction-drive-fmu contributors",
+        author: "The traction-drive-fmu developers",
         version: env!("CARGO_PKG_VERSION"),
-        copyright: "traction-drive-fmu contributors",
-        license: "MIT OR Apache-2.0",
+        copyright: "Copyright (c) 2026 The traction-drive-fmu developers",
+        license: "MIT OR Apache-2.0 (LICENSE-MIT, LICENSE-APACHE); third-party licences in documentation/licenses/",
         default_experiment: fmi2::DefaultExperiment {
             start_time: 0.0,
             stop_time: 0.5,

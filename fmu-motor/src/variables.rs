@@ -79,9 +79,9 @@ fmi2::variable_table! { real: pub enum R, pub static REALS {
 } }
 
 fmi2::variable_table! { integer: pub enum I, pub static INTEGERS {
-    n_p => V::integer_parameter("n_p", 2, "Number of pole pairs. [P] 49 Hz stator = 2 x 24.5 Hz pinion rotation"),
-    control_mode => V::integer_parameter("control_mode", 0, "0 = speed control (speed PI on omega_ref - omega_m gives T_ref; [P] the paper's mode), 1 = torque control (T_ref = T_ref_in)"),
-    n_grid_motors => V::integer_parameter("n_grid_motors", 16, "Number of motors in Eq. (12): the '16' read as 4 motor cars x 4 motors of an 8-car train, applied to braking too. [P]/[E]"),
+    n_p => V::integer_parameter("n_p", 2, "Number of pole pairs. [P] 49 Hz stator = 2 x 24.5 Hz pinion rotation").range(1.0, 20.0),
+    control_mode => V::integer_parameter("control_mode", 0, "0 = speed control (speed PI on omega_ref - omega_m gives T_ref; [P] the paper's mode), 1 = torque control (T_ref = T_ref_in)").range(0.0, 1.0),
+    n_grid_motors => V::integer_parameter("n_grid_motors", 16, "Number of motors in Eq. (12): the '16' read as 4 motor cars x 4 motors of an 8-car train, applied to braking too. [P]/[E]").range(1.0, 1000.0),
     vector => V::integer_output("vector", "Inverter voltage vector applied at the communication point: 0..7 for U0..U7"),
     sector => V::integer_output("sector", "Sector 1..6 of the estimated stator flux (sector 1 = [-30 deg, 30 deg))"),
     torque_state => V::integer_output("torque_state", "Torque comparator output: 1 increase, 0 hold, -1 decrease"),

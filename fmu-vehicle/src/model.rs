@@ -190,10 +190,10 @@ impl fmi2::Model for MotorCar {
         model_name: "MotorCar",
         model_identifier: "MotorCar",
         description: "High-speed train motor car, 66 DOF (Table 2): car body, 2 bogie frames, 4 wheelsets, 8 axle boxes, 4 gearboxes, gears, pinions and motor rotors; nonlinear suspension, time-varying helical gear mesh (ISO 6336), Hertz + Polach wheel-rail contact, running resistance Eq. (15)",
-        author: "traction-drive-fmu contributors",
+        author: "The traction-drive-fmu developers",
         version: env!("CARGO_PKG_VERSION"),
-        copyright: "traction-drive-fmu contributors",
-        license: "MIT OR Apache-2.0",
+        copyright: "Copyright (c) 2026 The traction-drive-fmu developers",
+        license: "MIT OR Apache-2.0 (LICENSE-MIT, LICENSE-APACHE); third-party licences in documentation/licenses/",
         default_experiment: fmi2::DefaultExperiment {
             start_time: 0.0,
             stop_time: 2.0,
@@ -233,13 +233,6 @@ impl fmi2::Model for MotorCar {
     ) -> Result<(), ModelError> {
         let veh = build(v)?;
         let v0 = v[R::v0];
-        if !v0.is_finite() {
-            return Err(ModelError::Parameter {
-                name: "v0",
-                value: v0.to_string(),
-                expected: "a finite speed".into(),
-            });
-        }
         self.y = vec![0.0; NY];
         running_state(&veh, v0, &mut self.y);
         self.energy0 = veh.energy(&self.y);

@@ -93,7 +93,7 @@ fn impossible_parameters_are_refused_by_name() {
         (R::b_gear, 1e6, "'b_gear' = 1000000"),
         (R::x_pin, 1e12, "'x_pin' = 1e12"),
         (R::x_gear, 1e12, "'x_gear' = 1e12"),
-        (R::m_n, 1e-12, "eps_beta"),
+        (R::m_n, 1e-5, "eps_beta"),
         (R::l_t, 1e300, "'l_t' = 1e300"),
         (R::h_f, 1e300, "'h_f' = 1e300"),
     ] {

@@ -1,0 +1,257 @@
+//! The `dependencies` of ModelStructure, derived from the model itself: an instance is
+//! probed through the layer, each known is moved on its own and the unknowns that move with
+//! it are its dependents. Nothing is typed by hand, so the declaration follows the model.
+//!
+//! - **Outputs** (at communication points): each input is set between two steps without a
+//!   `fmi2DoStep`, and the outputs read again. An output that moves depends directly on it.
+//! - **InitialUnknowns** (in Initialization Mode, where the layer serves the initial values):
+//!   each input and each exact parameter is moved, and the outputs and calculated parameters
+//!   read again.
+//!
+//! A known is moved by 10⁻³ and by 5 % of its value (or of 10⁻³ at zero) both ways within
+//! its declared range, integers by one, booleans flipped, at the declared defaults and at
+//! every combination of the mode switches (boolean parameters, integer parameters of at
+//! most four values), so that a dependency that exists in one mode only is found. A value the model refuses counts
+//! as moving every unknown, so an unknown is declared independent of a known only when
+//! every admissible probe left it bit for bit unchanged.
+
+use crate::guid::guid;
+use crate::instance::Instance;
+use crate::logger::Logger;
+use crate::model::Model;
+use crate::variables::{Causality, Initial, Kind, Variable};
+use crate::xml::all_variables;
+
+/// One unknown of ModelStructure and the knowns it depends on (1-based ModelVariables
+/// indices, ascending).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Unknown {
+    pub index: usize,
+    pub dependencies: Vec<usize>,
+}
+
+/// `Outputs` and `InitialUnknowns` of ModelStructure.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Structure {
+    pub outputs: Vec<Unknown>,
+    pub initial_unknowns: Vec<Unknown>,
+}
+
+/// A value of any of the three types, compared bit for bit.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Bits {
+    Real(u64),
+    Integer(i32),
+    Boolean(bool),
+}
+
+type Probe<M> = Instance<M>;
+
+fn read<M: Model>(i: &mut Probe<M>, kind: Kind, vr: u32) -> Result<Bits, String> {
+    const F: &str = "fmi2GetReal";
+    let mut out = Bits::Boolean(false);
+    match kind {
+        Kind::Real => i.get(
+            F,
+            kind,
+            &[vr],
+            |_, x: f64| out = Bits::Real(x.to_bits()),
+            |v| &v.reals,
+        ),
+        Kind::Integer => i.get(
+            F,
+            kind,
+            &[vr],
+            |_, x| out = Bits::Integer(x),
+            |v| &v.integers,
+        ),
+        Kind::Boolean => i.get(
+            F,
+            kind,
+            &[vr],
+            |_, x| out = Bits::Boolean(x),
+            |v| &v.booleans,
+        ),
+    }
+    .map(|()| out)
+    .map_err(|e| e.to_string())
+}
+
+fn write<M: Model>(i: &mut Probe<M>, kind: Kind, vr: u32, x: Bits) -> Result<(), String> {
+    const F: &str = "fmi2SetReal";
+    match (kind, x) {
+        (Kind::Real, Bits::Real(b)) => {
+            i.set(F, kind, &[vr], |_| f64::from_bits(b), |v| &mut v.reals)
+        }
+        (Kind::Integer, Bits::Integer(n)) => i.set(F, kind, &[vr], |_| n, |v| &mut v.integers),
+        (Kind::Boolean, Bits::Boolean(b)) => i.set(F, kind, &[vr], |_| b, |v| &mut v.booleans),
+        _ => unreachable!("a value of another type"),
+    }
+    .map_err(|e| e.to_string())
+}
+
+/// The values a known is moved to, within its declared range.
+fn probes(v: &Variable, x: Bits) -> Vec<Bits> {
+    match x {
+        Bits::Real(b) => {
+            let x = f64::from_bits(b);
+            let scale = if x == 0.0 { 1e-3 } else { x.abs() };
+            let (lo, hi) = (v.min.unwrap_or(f64::MIN), v.max.unwrap_or(f64::MAX));
+            [1e-3, -1e-3, 0.05, -0.05]
+                .iter()
+                .map(|r| x + r * scale)
+                .filter(|y| *y != x && (lo..=hi).contains(y))
+                .map(|y| Bits::Real(y.to_bits()))
+                .collect()
+        }
+        Bits::Integer(n) => {
+            let (lo, hi) = (v.min.unwrap_or(f64::MIN), v.max.unwrap_or(f64::MAX));
+            [n.saturating_add(1), n.saturating_sub(1)]
+                .into_iter()
+                .filter(|m| *m != n && (lo..=hi).contains(&f64::from(*m)))
+                .map(Bits::Integer)
+                .collect()
+        }
+        Bits::Boolean(b) => vec![Bits::Boolean(!b)],
+    }
+}
+
+/// The unknowns among `unknowns` (positions in `vars`) that move when each of `knowns` is
+/// moved: `result[k]` lists them for `knowns[k]`.
+fn moved_by<M: Model>(
+    i: &mut Probe<M>,
+    vars: &[(u32, &'static Variable)],
+    knowns: &[usize],
+    unknowns: &[usize],
+) -> Result<Vec<Vec<usize>>, String> {
+    let read_all = |i: &mut Probe<M>| -> Result<Vec<Bits>, String> {
+        unknowns
+            .iter()
+            .map(|&u| read(i, vars[u].1.kind, vars[u].0))
+            .collect()
+    };
+    let base = read_all(i)?;
+    let mut result = Vec::with_capacity(knowns.len());
+    for &k in knowns {
+        let (vr, v) = vars[k];
+        let x = read(i, v.kind, vr)?;
+        let mut moved = vec![false; unknowns.len()];
+        for y in probes(v, x) {
+            write(i, v.kind, vr, y)?;
+            match read_all(i) {
+                Ok(now) => now
+                    .iter()
+                    .zip(&base)
+                    .zip(moved.iter_mut())
+                    .for_each(|((a, b), m)| *m |= a != b),
+                Err(_) => moved.iter_mut().for_each(|m| *m = true),
+            }
+        }
+        write(i, v.kind, vr, x)?;
+        result.push(
+            unknowns
+                .iter()
+                .zip(&moved)
+                .filter(|(_, m)| **m)
+                .map(|(&u, _)| u)
+                .collect(),
+        );
+    }
+    Ok(result)
+}
+
+/// For each unknown, the knowns whose probes moved it, as 1-based indices.
+fn invert(unknowns: &[usize], knowns: &[usize], moved: &[Vec<usize>]) -> Vec<Unknown> {
+    unknowns
+        .iter()
+        .map(|&u| Unknown {
+            index: u + 1,
+            dependencies: knowns
+                .iter()
+                .zip(moved)
+                .filter(|(_, m)| m.contains(&u))
+                .map(|(&k, _)| k + 1)
+                .collect(),
+        })
+        .collect()
+}
+
+/// Probes `M` at its declared defaults and returns its ModelStructure.
+pub fn derive<M: Model>() -> Result<Structure, String> {
+    let vars = all_variables::<M>();
+    let positions = |keep: &dyn Fn(&Variable) -> bool| -> Vec<usize> {
+        (0..vars.len()).filter(|&p| keep(vars[p].1)).collect()
+    };
+    let inputs = positions(&|v| v.causality == Causality::Input);
+    let outputs = positions(&|v| v.causality == Causality::Output);
+    let initial_knowns = positions(&|v| {
+        v.causality == Causality::Input
+            || (v.causality == Causality::Parameter && v.initial != Some(Initial::Calculated))
+    });
+    let initial_unknowns = positions(&|v| {
+        (v.causality == Causality::Output && v.initial != Some(Initial::Exact))
+            || v.causality == Causality::CalculatedParameter
+    });
+
+    // Every combination of the mode switches (booleans, integers of at most four values).
+    let modes = positions(&|v| {
+        v.causality == Causality::Parameter
+            && (v.kind == Kind::Boolean
+                || (v.kind == Kind::Integer
+                    && matches!((v.min, v.max), (Some(a), Some(b)) if b - a <= 3.0)))
+    });
+    let settings = |v: &Variable| -> Vec<Bits> {
+        match v.kind {
+            Kind::Boolean => vec![Bits::Boolean(false), Bits::Boolean(true)],
+            _ => {
+                let (a, b) = (v.min.unwrap_or(0.0) as i32, v.max.unwrap_or(0.0) as i32);
+                (a..=b).map(Bits::Integer).collect()
+            }
+        }
+    };
+    let mut combinations: Vec<Vec<Bits>> = vec![vec![]];
+    for &m in &modes {
+        combinations = combinations
+            .into_iter()
+            .flat_map(|c| {
+                settings(vars[m].1).into_iter().map(move |x| {
+                    let mut c = c.clone();
+                    c.push(x);
+                    c
+                })
+            })
+            .collect();
+    }
+    let mut initial = vec![Vec::new(); initial_knowns.len()];
+    let mut direct = vec![Vec::new(); inputs.len()];
+    let union = |all: &mut Vec<Vec<usize>>, found: Vec<Vec<usize>>| {
+        for (a, f) in all.iter_mut().zip(found) {
+            a.extend(f);
+            a.sort_unstable();
+            a.dedup();
+        }
+    };
+    let de = &M::INFO.default_experiment;
+    let e = |e: crate::CallError| format!("probing {}: {e}", M::INFO.model_identifier);
+    for combination in &combinations {
+        let logger = Logger::new(None, std::ptr::null_mut(), "structure", false);
+        let mut i = Instance::<M>::new(logger, true, &guid::<M>(), None)?;
+        for (&m, &x) in modes.iter().zip(combination) {
+            write(&mut i, vars[m].1.kind, vars[m].0, x)?;
+        }
+        i.setup_experiment(de.start_time, None).map_err(e)?;
+        i.enter_initialization_mode().map_err(e)?;
+        union(
+            &mut initial,
+            moved_by(&mut i, &vars, &initial_knowns, &initial_unknowns)?,
+        );
+        // A combination the model refuses has no communication points to probe.
+        if i.exit_initialization_mode().is_ok() && i.do_step(de.start_time, de.step_size).is_ok() {
+            union(&mut direct, moved_by(&mut i, &vars, &inputs, &outputs)?);
+        }
+    }
+    Ok(Structure {
+        outputs: invert(&outputs, &inputs, &direct),
+        initial_unknowns: invert(&initial_unknowns, &initial_knowns, &initial),
+    })
+}
