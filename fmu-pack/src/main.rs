@@ -1,12 +1,18 @@
-//! `fmu-pack`: writes an FMI 2.0 `.fmu` archive from a built shared library, the checked-in
-//! modelDescription.xml and the documentation page.
+//! `fmu-pack`: writes an FMI 2.0 `.fmu` archive from the built shared libraries of each
+//! platform, the checked-in modelDescription.xml and the documentation page.
 //!
 //! ```text
 //! fmu-pack --model-description modelDescription/TractionMotor.xml \
 //!          --documentation modelDescription/TractionMotor.html \
-//!          --binary target/release/libfmu_motor.so --identifier TractionMotor \
-//!          [--resource FILE]... --output target/fmu/TractionMotor.fmu
+//!          --binary linux64=target/…/libfmu_motor.so --binary win64=target/…/fmu_motor.dll \
+//!          --identifier TractionMotor [--icon model.png] [--licenses DIR] \
+//!          [--generation-date 2026-12-15T14:00:00Z] [--resource FILE]... \
+//!          --output target/fmu/TractionMotor.fmu
 //! ```
+//!
+//! `--licenses DIR` packs the folder as `documentation/licenses/`; `--generation-date` adds
+//! `generationDateAndTime` to the packed modelDescription.xml (the checked-in one has none,
+//! so that it stays equal to what the code declares).
 
 use std::fs;
 use std::io::Write;
@@ -17,22 +23,79 @@ use zip::write::SimpleFileOptions;
 struct Args {
     model_description: PathBuf,
     documentation: PathBuf,
-    binary: PathBuf,
+    /// (platform folder, library path)
+    binaries: Vec<(String, PathBuf)>,
     identifier: String,
+    icon: Option<PathBuf>,
+    licenses: Option<PathBuf>,
+    generation_date: Option<String>,
     resources: Vec<PathBuf>,
     output: PathBuf,
 }
 
+/// The FMI 2.0 platform folders and their library suffixes.
+const PLATFORMS: &[(&str, &str)] = &[
+    ("linux64", "so"),
+    ("linux32", "so"),
+    ("win64", "dll"),
+    ("win32", "dll"),
+    ("darwin64", "dylib"),
+];
+
+fn binary(spec: &str) -> Result<(String, PathBuf), String> {
+    let (platform, path) = spec
+        .split_once('=')
+        .ok_or_else(|| format!("--binary {spec}: expected PLATFORM=PATH"))?;
+    if !PLATFORMS.iter().any(|(p, _)| *p == platform) {
+        let known: Vec<&str> = PLATFORMS.iter().map(|(p, _)| *p).collect();
+        return Err(format!(
+            "--binary {spec}: unknown platform '{platform}' (one of {})",
+            known.join(", ")
+        ));
+    }
+    Ok((platform.to_string(), PathBuf::from(path)))
+}
+
+/// An ISO 8601 UTC date and time as FMI's xs:dateTime wants it: `YYYY-MM-DDThh:mm:ssZ`.
+fn date_time(s: &str) -> Result<String, String> {
+    let b = s.as_bytes();
+    let digits = |r: std::ops::Range<usize>| r.into_iter().all(|i| b[i].is_ascii_digit());
+    let shape = b.len() == 20
+        && digits(0..4)
+        && b[4] == b'-'
+        && digits(5..7)
+        && b[7] == b'-'
+        && digits(8..10)
+        && b[10] == b'T'
+        && digits(11..13)
+        && b[13] == b':'
+        && digits(14..16)
+        && b[16] == b':'
+        && digits(17..19)
+        && b[19] == b'Z';
+    if shape {
+        Ok(s.to_string())
+    } else {
+        Err(format!(
+            "--generation-date {s}: expected YYYY-MM-DDThh:mm:ssZ (UTC)"
+        ))
+    }
+}
+
 fn parse(mut it: impl Iterator<Item = String>) -> Result<Args, String> {
-    let (mut md, mut doc, mut bin, mut id, mut out) = (None, None, None, None, None);
-    let mut resources = Vec::new();
+    let (mut md, mut doc, mut id, mut out) = (None, None, None, None);
+    let (mut icon, mut licenses, mut date) = (None, None, None);
+    let (mut binaries, mut resources) = (Vec::new(), Vec::new());
     while let Some(flag) = it.next() {
         let mut value = || it.next().ok_or_else(|| format!("{flag} needs a value"));
         match flag.as_str() {
             "--model-description" => md = Some(PathBuf::from(value()?)),
             "--documentation" => doc = Some(PathBuf::from(value()?)),
-            "--binary" => bin = Some(PathBuf::from(value()?)),
+            "--binary" => binaries.push(binary(&value()?)?),
             "--identifier" => id = Some(value()?),
+            "--icon" => icon = Some(PathBuf::from(value()?)),
+            "--licenses" => licenses = Some(PathBuf::from(value()?)),
+            "--generation-date" => date = Some(date_time(&value()?)?),
             "--resource" => resources.push(PathBuf::from(value()?)),
             "--output" => out = Some(PathBuf::from(value()?)),
             other => return Err(format!("unknown argument '{other}'")),
@@ -42,8 +105,15 @@ fn parse(mut it: impl Iterator<Item = String>) -> Result<Args, String> {
     Ok(Args {
         model_description: need(md, "--model-description")?,
         documentation: need(doc, "--documentation")?,
-        binary: need(bin, "--binary")?,
+        binaries: if binaries.is_empty() {
+            return Err("missing --binary PLATFORM=PATH".into());
+        } else {
+            binaries
+        },
         identifier: id.ok_or("missing --identifier")?,
+        icon,
+        licenses,
+        generation_date: date,
         resources,
         output: need(out, "--output")?,
     })
@@ -70,14 +140,34 @@ fn pack(a: &Args) -> Result<(), String> {
         fs::File::create(&tmp).map_err(|e| format!("cannot create {}: {e}", tmp.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     let opts = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
+    let xml = match &a.generation_date {
+        Some(date) => with_generation_date(&xml, date)?,
+        None => xml,
+    };
     let mut entries: Vec<(String, Vec<u8>)> = vec![
         ("modelDescription.xml".into(), xml),
         ("documentation/index.html".into(), read(&a.documentation)?),
-        (
-            format!("binaries/linux64/{}.so", a.identifier),
-            read(&a.binary)?,
-        ),
     ];
+    for (platform, path) in &a.binaries {
+        let suffix = PLATFORMS
+            .iter()
+            .find(|(p, _)| p == platform)
+            .map(|(_, s)| *s)
+            .expect("checked when parsed");
+        let name = format!("binaries/{platform}/{}.{suffix}", a.identifier);
+        if entries.iter().any(|(n, _)| *n == name) {
+            return Err(format!("two --binary for {platform}"));
+        }
+        entries.push((name, read(path)?));
+    }
+    if let Some(icon) = &a.icon {
+        entries.push(("model.png".into(), read(icon)?));
+    }
+    if let Some(dir) = &a.licenses {
+        for (name, data) in files_under(dir)? {
+            entries.push((format!("documentation/licenses/{name}"), data));
+        }
+    }
     // The resources folder is always there, so that an importer's resource location that
     // points nowhere can be told apart (the FMU warns) from an FMU without resources.
     entries.push((
@@ -99,6 +189,58 @@ fn pack(a: &Args) -> Result<(), String> {
     zip.finish().map_err(|e| format!("zip: {e}"))?;
     fs::rename(&tmp, &a.output).map_err(|e| format!("cannot write {}: {e}", a.output.display()))?;
     Ok(())
+}
+
+/// The files under `dir`, with their paths relative to it (`/`-separated), sorted so that
+/// the archive does not depend on the order the file system lists them in.
+fn files_under(dir: &Path) -> Result<Vec<(String, Vec<u8>)>, String> {
+    let mut out = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        let list = fs::read_dir(&d).map_err(|e| format!("cannot list {}: {e}", d.display()))?;
+        for entry in list {
+            let path = entry
+                .map_err(|e| format!("cannot list {}: {e}", d.display()))?
+                .path();
+            if path.is_dir() {
+                stack.push(path);
+            } else {
+                let rel = path.strip_prefix(dir).expect("under dir");
+                let name: Vec<String> = rel
+                    .components()
+                    .map(|c| c.as_os_str().to_string_lossy().into_owned())
+                    .collect();
+                out.push((name.join("/"), read(&path)?));
+            }
+        }
+    }
+    out.sort_by(|a, b| a.0.cmp(&b.0));
+    Ok(out)
+}
+
+/// `xml` with `generationDateAndTime` added to the root element, after `generationTool`.
+fn with_generation_date(xml: &[u8], date: &str) -> Result<Vec<u8>, String> {
+    let text = String::from_utf8_lossy(xml);
+    if text.contains("generationDateAndTime=") {
+        return Err("the model description already has a generationDateAndTime".into());
+    }
+    let root = text
+        .find("<fmiModelDescription")
+        .ok_or("no <fmiModelDescription> element")?;
+    let tool = text[root..]
+        .find("generationTool=\"")
+        .map(|i| root + i)
+        .ok_or("no generationTool attribute")?;
+    let close = text[tool + 16..]
+        .find('"')
+        .map(|i| tool + 16 + i + 1)
+        .ok_or("unterminated generationTool attribute")?;
+    Ok(format!(
+        "{} generationDateAndTime=\"{date}\"{}",
+        &text[..close],
+        &text[close..]
+    )
+    .into_bytes())
 }
 
 /// What `resources/README.txt` says.
