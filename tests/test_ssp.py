@@ -1,21 +1,61 @@
-"""The coupled system exported as SSP (`cosim ssp`) runs in fmpy's SSP simulation and agrees
-with cosim's Jacobi run of the same scenario (fmpy's SSP master is a Jacobi loop)."""
+"""The coupled system exported as SSP (`cosim ssp`) runs in fmpy's SSP simulation from what
+the file carries alone, and agrees with cosim's Jacobi run of the same scenario (fmpy's SSP
+master is a Jacobi loop).
+
+fmpy 0.3.32's `simulate_ssp` ignores the SSD's DefaultExperiment, its step-size annotation
+and its ParameterBindings (it takes stop time, step and a parameter set as arguments, and
+defaults to 1 s at 0.01 s), so `simulate_file` below reads them from the file (with fmpy's
+own SSD reader where it parses them) and hands them over: nothing comes from the scenario.
+"""
 import os
 import subprocess
+import zipfile
 
 import numpy as np
 from fmpy.ssp.simulation import simulate_ssp
+from fmpy.ssp.ssd import Parameter, ParameterSet, read_ssd
 from fmpy.util import read_csv
+from lxml import etree
 
 from conftest import ROOT
 
 COSIM = os.path.join(ROOT, "target", "release", "cosim")
+NS = {
+    "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
+    "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
+    "oms": "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd",
+}
 
 
-def test_ssp_runs_in_fmpy_like_cosim_jacobi(tmp_path, motor_fmu, car_fmu):
+def simulate_file(ssp):
+    """fmpy's SSP simulation with everything taken from the .ssp file."""
+    with zipfile.ZipFile(ssp) as z:
+        root = etree.fromstring(z.read("SystemStructure.ssd"))
+    experiment = root.find("ssd:DefaultExperiment", NS)
+    step = root.find("ssd:System/ssd:Annotations/ssc:Annotation/oms:Annotations/"
+                     "oms:SimulationInformation/oms:FixedStepMaster", NS)
+    parameters = ParameterSet(name="bindings")
+    for component in read_ssd(ssp).system.elements:
+        for binding in component.parameterBindings:
+            for values in binding.parameterValues:
+                for p in values.parameters:
+                    q = Parameter(name=f"{component.name}.{p.name}", type=p.type, unit=p.unit)
+                    q.value = p.value
+                    parameters.parameters.append(q)
+    return simulate_ssp(ssp, start_time=float(experiment.get("startTime")),
+                        stop_time=float(experiment.get("stopTime")),
+                        step_size=float(step.get("stepSize")), parameter_set=parameters), root
+
+
+def test_ssp_carries_values_experiment_units_and_outputs_and_runs_like_cosim_jacobi(
+        tmp_path, motor_fmu, car_fmu):
     conns = ", ".join(f'"motor{k}.T_e -> car.T_m{k}", "car.omega_m{k} -> motor{k}.omega_m"' for k in range(1, 5))
-    inst = "".join(f'[[instances]]\nname = "motor{k}"\nfmu = "motor"\n' for k in range(1, 5))
-    stop, h = 0.3, 1e-4
+    # A lighter car body and a lower current limit than the FMUs' defaults, a speed reference
+    # of the first phase: all three must reach the SSP tool.
+    inst = "".join(f'[[instances]]\nname = "motor{k}"\nfmu = "motor"\n[instances.parameters]\nI_max = 1700.0\n'
+                   for k in range(1, 5))
+    stop, h = 0.12, 1e-4
+    sets = ", ".join(f'"motor{k}.omega_ref" = 153.0' for k in range(1, 5))
     s = tmp_path / "s.toml"
     s.write_text(f"""connections = [{conns}]
 [fmus]
@@ -24,24 +64,62 @@ car = "{car_fmu}"
 {inst}[[instances]]
 name = "car"
 fmu = "car"
+[instances.parameters]
+m_c = 30000.0
 [simulation]
 step = {h}
 algorithm = "jacobi"
 stop_time = {stop}
+[[phases]]
+name = "traction"
+set = {{ {sets} }}
+duration = {stop}
 [[record]]
 file = "r.csv"
 interval = {h}
-variables = ["car.omega_m1", "motor1.T_e"]
+variables = ["car.omega_m1", "car.v", "motor1.T_e", "motor1.i_s_a"]
 """)
     subprocess.run([COSIM, "simulate", str(s), "--output-dir", str(tmp_path)], check=True, capture_output=True)
     ssp = tmp_path / "system.ssp"
     subprocess.run([COSIM, "ssp", str(s), str(ssp)], check=True, capture_output=True)
+    theirs, root = simulate_file(str(ssp))
     ours = read_csv(str(tmp_path / "r.csv"))
-    theirs = simulate_ssp(str(ssp), stop_time=stop, step_size=h)
+
+    # What the file says, besides the coupling.
+    assert root.find("ssd:DefaultExperiment", NS).get("stopTime") == repr(stop)
+    units = {u.get("name") for u in root.findall("ssd:Units/ssc:Unit", NS)}
+    assert {"N.m", "rad/s", "A", "m/s", "kg"} <= units
+    car = root.find("ssd:System/ssd:Elements/ssd:Component[@name='car']", NS)
+    kinds = {c.get("name"): c.get("kind") for c in car.findall("ssd:Connectors/ssd:Connector", NS)}
+    assert kinds["v"] == "output" and kinds["T_m1"] == "input" and len(kinds) == 4 + 103
+    assert car.find("ssd:Connectors/ssd:Connector[@name='v']/ssc:Real", NS).get("unit") == "m/s"
+
     n = min(len(theirs), len(ours) - 1)
     assert n > 0.9 * stop / h
     # fmpy's row k holds the values after the step from k*h; ours are stamped k*h after k steps.
-    for name in ["car.omega_m1", "motor1.T_e"]:
+    for name in ["car.omega_m1", "car.v", "motor1.T_e", "motor1.i_s_a"]:
         a, b = ours[name][1:n + 1], theirs[name][:n]
         assert np.allclose(a, b, rtol=1e-6, atol=1e-6 * np.abs(a).max()), name
-    assert ours["car.omega_m1"][-1] > 1.0
+    assert ours["car.v"][-1] > 0.01
+    # The bindings matter: the 30 t body accelerates faster than the FMU's default 37.2 t, by
+    # about the ratio of the equivalent masses (rotating parts included, so less than 37.2/30).
+    default, _ = simulate_file_without(str(ssp), tmp_path, "m_c")
+    ratio = theirs["car.v"][n - 1] / default["car.v"][n - 1]
+    assert 1.05 < ratio < 37.2 / 30.0, ratio
+
+
+def simulate_file_without(ssp, tmp_path, parameter):
+    """The same file with one bound parameter removed."""
+    src = zipfile.ZipFile(ssp)
+    out = tmp_path / f"without-{parameter}.ssp"
+    with zipfile.ZipFile(out, "w") as z:
+        for item in src.infolist():
+            data = src.read(item)
+            if item.filename == "SystemStructure.ssd":
+                root = etree.fromstring(data)
+                for p in root.iter("{http://ssp-standard.org/SSP1/SystemStructureParameterValues}Parameter"):
+                    if p.get("name") == parameter:
+                        p.getparent().remove(p)
+                data = etree.tostring(root, xml_declaration=True, encoding="UTF-8")
+            z.writestr(item, data)
+    return simulate_file(str(out))

@@ -207,7 +207,9 @@ fn ssp(scenario: &Path, out: &Path) -> Result<(), Error> {
     for (key, path) in &s.fmus {
         mds.insert(key.clone(), cosim::fmu::read_model_description(path)?);
     }
-    cosim::ssp::write(&s, &mds, out)?;
+    for note in cosim::ssp::write(&s, &mds, out)? {
+        eprintln!("cosim ssp: note: {note}");
+    }
     out!("wrote {}\n", out.display());
     Ok(())
 }

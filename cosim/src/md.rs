@@ -13,6 +13,19 @@ pub enum Kind {
     Enumeration,
 }
 
+/// One `Unit` of `UnitDefinitions`: its SI base-unit exponents (kg, m, s, A, K, mol, cd,
+/// rad, in that order), factor and offset.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Unit {
+    pub name: String,
+    pub exponents: [i32; 8],
+    pub factor: f64,
+    pub offset: f64,
+}
+
+/// The base-unit attribute names of `BaseUnit`, in the order of [`Unit::exponents`].
+pub const BASE_UNITS: [&str; 8] = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"];
+
 #[derive(Debug, Clone)]
 pub struct ScalarVariable {
     pub name: String,
@@ -41,6 +54,7 @@ pub struct ModelDescription {
     pub default_step: Option<f64>,
     /// The names of `LogCategories`.
     pub log_categories: Vec<String>,
+    pub units: Vec<Unit>,
     pub variables: Vec<ScalarVariable>,
 }
 
@@ -97,6 +111,7 @@ pub fn parse(xml: &str) -> Result<ModelDescription, String> {
                     needs_execution_tool: false,
                     default_step: None,
                     log_categories: Vec::new(),
+                    units: Vec::new(),
                     variables: Vec::new(),
                 })
             }
@@ -111,6 +126,35 @@ pub fn parse(xml: &str) -> Result<ModelDescription, String> {
                 m.can_handle_variable_step = flag("canHandleVariableCommunicationStepSize")?;
                 m.once_per_process = flag("canBeInstantiatedOnlyOncePerProcess")?;
                 m.needs_execution_tool = flag("needsExecutionTool")?;
+            }
+            b"Unit" => {
+                if let (Some(m), Some(name)) = (md.as_mut(), attr(e, "name")?) {
+                    m.units.push(Unit {
+                        name,
+                        exponents: [0; 8],
+                        factor: 1.0,
+                        offset: 0.0,
+                    });
+                }
+            }
+            b"BaseUnit" => {
+                if let Some(u) = md.as_mut().and_then(|m| m.units.last_mut()) {
+                    for (k, base) in BASE_UNITS.iter().enumerate() {
+                        if let Some(x) = attr(e, base)? {
+                            u.exponents[k] = x
+                                .parse()
+                                .map_err(|_| format!("unit '{}': {base} = '{x}'", u.name))?;
+                        }
+                    }
+                    let number = |key: &str, default: f64| -> Result<f64, String> {
+                        attr(e, key)?.map_or(Ok(default), |x| {
+                            x.parse()
+                                .map_err(|_| format!("unit '{}': {key} = '{x}'", u.name))
+                        })
+                    };
+                    u.factor = number("factor", 1.0)?;
+                    u.offset = number("offset", 0.0)?;
+                }
             }
             b"Category" => {
                 if let (Some(m), Some(name)) = (md.as_mut(), attr(e, "name")?) {

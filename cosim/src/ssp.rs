@@ -1,13 +1,27 @@
 //! The scenario's system as an SSP 1.0 file (`.ssp`: a zip with SystemStructure.ssd and the
-//! FMUs under `resources/`), so that SSP-capable tools can load the same coupling. Parameter
-//! overrides, phases and recording are the scenario's own and not part of the SSD.
+//! FMUs under `resources/`), so that SSP-capable tools load the same coupled system with
+//! the same values:
+//!
+//! - each instance is a component with every output of its FMU as a connector (so a tool can
+//!   record `car.v`) and every connected input, each with its type and unit (the units
+//!   declared once under `ssd:Units`, from the FMUs' UnitDefinitions);
+//! - the scenario's parameter values, and the set-points of its first phase, as inline
+//!   `ParameterBindings` of each component. An input that is not connected is not a
+//!   connector: an SSP tool drives every input connector (fmpy sets an unconnected one to 0
+//!   at every step), so its value is bound like a parameter instead;
+//! - `DefaultExperiment` with the start and stop time, the communication step as
+//!   OMSimulator's `FixedStepMaster` annotation and, with the coupling algorithm, as this
+//!   master's own annotation.
+//!
+//! SSP has no schedule of set-points: a scenario whose later phases change them is written
+//! with the first phase's values, and [`write`] says so in its returned notes.
 
 use crate::error::{Error, Result};
-use crate::md::ModelDescription;
+use crate::md::{BASE_UNITS, Kind, ModelDescription};
 use crate::scenario::{Scenario, split_ref};
 use quick_xml::Writer;
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 use std::io::Write;
 use std::path::Path;
 
@@ -15,13 +29,68 @@ fn io(e: impl std::fmt::Display) -> Error {
     Error::Io(format!("ssp: {e}"))
 }
 
+/// The namespace of this master's own annotation.
+pub const ANNOTATION_TYPE: &str = "org.traction-drive-fmu.cosim";
+
+type W = Writer<Vec<u8>>;
+
+fn ev(w: &mut W, e: Event) -> Result<()> {
+    w.write_event(e).map_err(io)
+}
+
+fn element(name: &str, attrs: &[(&str, &str)]) -> BytesStart<'static> {
+    let mut e = BytesStart::new(name.to_string());
+    for (k, v) in attrs {
+        e.push_attribute((*k, *v));
+    }
+    e
+}
+
+fn open(w: &mut W, name: &str, attrs: &[(&str, &str)]) -> Result<()> {
+    ev(w, Event::Start(element(name, attrs)))
+}
+
+fn empty(w: &mut W, name: &str, attrs: &[(&str, &str)]) -> Result<()> {
+    ev(w, Event::Empty(element(name, attrs)))
+}
+
+fn close(w: &mut W, name: &str) -> Result<()> {
+    ev(w, Event::End(BytesEnd::new(name.to_string())))
+}
+
+fn type_name(kind: Kind) -> &'static str {
+    match kind {
+        Kind::Real => "ssc:Real",
+        Kind::Integer => "ssc:Integer",
+        Kind::Boolean => "ssc:Boolean",
+        Kind::String => "ssc:String",
+        Kind::Enumeration => "ssc:Enumeration",
+    }
+}
+
+/// A value as the text of an `ssv` type element's `value` attribute, with its element.
+fn value_text(kind: Kind, v: &toml::Value) -> Option<(&'static str, String)> {
+    Some(match (kind, v) {
+        (Kind::Real, toml::Value::Float(x)) => ("ssv:Real", format!("{x:?}")),
+        (Kind::Real, toml::Value::Integer(n)) => ("ssv:Real", format!("{:?}", *n as f64)),
+        (Kind::Integer | Kind::Enumeration, toml::Value::Integer(n)) => {
+            ("ssv:Integer", n.to_string())
+        }
+        (Kind::Boolean, toml::Value::Boolean(b)) => ("ssv:Boolean", b.to_string()),
+        (Kind::Boolean, toml::Value::Integer(n)) => ("ssv:Boolean", (*n != 0).to_string()),
+        (Kind::String, toml::Value::String(s)) => ("ssv:String", s.clone()),
+        _ => return None,
+    })
+}
+
 /// Writes `out` for the scenario; `mds` maps the scenario's FMU keys to model descriptions.
+/// Returns notes on what SSP cannot carry (the later phases' set-points).
 pub fn write(
     scenario: &Scenario,
     mds: &BTreeMap<String, ModelDescription>,
     out: &Path,
-) -> Result<()> {
-    let mut connectors: BTreeMap<String, Vec<(String, &'static str)>> = BTreeMap::new();
+) -> Result<Vec<String>> {
+    let mut connected: BTreeSet<(String, String)> = BTreeSet::new();
     let mut connections = Vec::new();
     for c in &scenario.connections {
         let (l, r) = c
@@ -31,84 +100,237 @@ pub fn write(
             split_ref(l).ok_or_else(|| io(l))?,
             split_ref(r).ok_or_else(|| io(r))?,
         );
-        connectors
-            .entry(a.0.to_string())
-            .or_default()
-            .push((a.1.to_string(), "output"));
-        connectors
-            .entry(b.0.to_string())
-            .or_default()
-            .push((b.1.to_string(), "input"));
+        connected.insert((b.0.to_string(), b.1.to_string()));
         connections.push((a, b));
     }
+    // The first phase's set-points (at the start time), per instance, and what later phases
+    // change.
+    let mut first: BTreeMap<&str, Vec<(&str, f64)>> = BTreeMap::new();
+    let mut current: BTreeMap<&str, f64> = BTreeMap::new();
+    let mut notes = Vec::new();
+    for (k, phase) in scenario.phases.iter().enumerate() {
+        let mut changed = Vec::new();
+        for (target, value) in &phase.set {
+            let (inst, var) = split_ref(target).ok_or_else(|| io(target))?;
+            if k == 0 {
+                first.entry(inst).or_default().push((var, *value));
+            } else if current.get(target.as_str()) != Some(value) {
+                changed.push(format!("{target} = {value}"));
+            }
+            current.insert(target, *value);
+        }
+        if !changed.is_empty() {
+            notes.push(format!(
+                "phase '{}' sets {}: SSP has no schedule of set-points, so the file holds the first phase's values throughout",
+                phase.name,
+                changed.join(", ")
+            ));
+        }
+    }
+
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
-    let ev = |w: &mut Writer<Vec<u8>>, e: Event| w.write_event(e).map_err(io);
     ev(
         &mut w,
         Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)),
     )?;
-    let mut root = BytesStart::new("ssd:SystemStructureDescription");
-    root.push_attribute((
-        "xmlns:ssd",
-        "http://ssp-standard.org/SSP1/SystemStructureDescription",
-    ));
-    root.push_attribute((
-        "xmlns:ssc",
-        "http://ssp-standard.org/SSP1/SystemStructureCommon",
-    ));
-    root.push_attribute(("version", "1.0"));
-    root.push_attribute(("name", "cosim"));
-    ev(&mut w, Event::Start(root))?;
-    let mut sys = BytesStart::new("ssd:System");
-    sys.push_attribute(("name", "root"));
-    ev(&mut w, Event::Start(sys))?;
-    ev(&mut w, Event::Start(BytesStart::new("ssd:Elements")))?;
+    open(
+        &mut w,
+        "ssd:SystemStructureDescription",
+        &[
+            (
+                "xmlns:ssd",
+                "http://ssp-standard.org/SSP1/SystemStructureDescription",
+            ),
+            (
+                "xmlns:ssc",
+                "http://ssp-standard.org/SSP1/SystemStructureCommon",
+            ),
+            (
+                "xmlns:ssv",
+                "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
+            ),
+            (
+                "xmlns:oms",
+                "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd",
+            ),
+            ("xmlns:cosim", "urn:traction-drive-fmu:cosim"),
+            ("version", "1.0"),
+            ("name", "cosim"),
+        ],
+    )?;
+    open(&mut w, "ssd:System", &[("name", "root")])?;
+    open(&mut w, "ssd:Elements", &[])?;
+    let mut units = BTreeSet::new();
     for inst in &scenario.instances {
         let md = mds
             .get(&inst.fmu)
             .ok_or_else(|| io(format!("unknown fmu '{}'", inst.fmu)))?;
-        let mut comp = BytesStart::new("ssd:Component");
-        comp.push_attribute(("name", inst.name.as_str()));
-        comp.push_attribute(("type", "application/x-fmu-sharedlibrary"));
         let source = format!("resources/{}.fmu", inst.fmu);
-        comp.push_attribute(("source", source.as_str()));
-        ev(&mut w, Event::Start(comp))?;
-        ev(&mut w, Event::Start(BytesStart::new("ssd:Connectors")))?;
-        let mut seen = Vec::new();
-        for (name, kind) in connectors.get(&inst.name).into_iter().flatten() {
-            if seen.contains(name) {
-                continue;
+        open(
+            &mut w,
+            "ssd:Component",
+            &[
+                ("name", inst.name.as_str()),
+                ("type", "application/x-fmu-sharedlibrary"),
+                ("source", source.as_str()),
+            ],
+        )?;
+        open(&mut w, "ssd:Connectors", &[])?;
+        for v in &md.variables {
+            let kind = match v.causality.as_str() {
+                "output" => "output",
+                "input" if connected.contains(&(inst.name.clone(), v.name.clone())) => "input",
+                _ => continue,
+            };
+            open(
+                &mut w,
+                "ssd:Connector",
+                &[("name", v.name.as_str()), ("kind", kind)],
+            )?;
+            match (&v.unit, v.kind) {
+                (Some(u), Kind::Real) => {
+                    units.insert(u.clone());
+                    empty(&mut w, "ssc:Real", &[("unit", u.as_str())])?;
+                }
+                _ => empty(&mut w, type_name(v.kind), &[])?,
             }
-            seen.push(name.clone());
-            if md.variable(name).is_none() {
-                return Err(io(format!("'{}' has no variable '{name}'", inst.name)));
-            }
-            let mut c = BytesStart::new("ssd:Connector");
-            c.push_attribute(("name", name.as_str()));
-            c.push_attribute(("kind", *kind));
-            ev(&mut w, Event::Start(c))?;
-            ev(&mut w, Event::Empty(BytesStart::new("ssc:Real")))?;
-            ev(&mut w, Event::End(BytesEnd::new("ssd:Connector")))?;
+            close(&mut w, "ssd:Connector")?;
         }
-        ev(&mut w, Event::End(BytesEnd::new("ssd:Connectors")))?;
-        ev(&mut w, Event::End(BytesEnd::new("ssd:Component")))?;
+        close(&mut w, "ssd:Connectors")?;
+
+        let mut bound: Vec<(&str, Kind, (&'static str, String))> = Vec::new();
+        for (name, value) in &inst.parameters {
+            let v = md
+                .variable(name)
+                .ok_or_else(|| io(format!("'{}' has no variable '{name}'", inst.name)))?;
+            let text = value_text(v.kind, value).ok_or_else(|| {
+                io(format!(
+                    "{}.{name} = {value}: not a value of its type {:?}",
+                    inst.name, v.kind
+                ))
+            })?;
+            bound.push((name, v.kind, text));
+        }
+        for (name, value) in first.get(inst.name.as_str()).into_iter().flatten() {
+            let v = md
+                .variable(name)
+                .ok_or_else(|| io(format!("'{}' has no variable '{name}'", inst.name)))?;
+            let value = toml::Value::Float(*value);
+            let text = value_text(v.kind, &value)
+                .or_else(|| value_text(v.kind, &toml::Value::Integer(value.as_float()? as i64)))
+                .ok_or_else(|| io(format!("{}.{name}: not a number", inst.name)))?;
+            bound.retain(|(n, ..)| n != name);
+            bound.push((name, v.kind, text));
+        }
+        if !bound.is_empty() {
+            open(&mut w, "ssd:ParameterBindings", &[])?;
+            open(&mut w, "ssd:ParameterBinding", &[])?;
+            open(&mut w, "ssd:ParameterValues", &[])?;
+            open(
+                &mut w,
+                "ssv:ParameterSet",
+                &[("version", "1.0"), ("name", inst.name.as_str())],
+            )?;
+            open(&mut w, "ssv:Parameters", &[])?;
+            for (name, kind, (element, text)) in &bound {
+                open(&mut w, "ssv:Parameter", &[("name", name)])?;
+                let unit = md.variable(name).and_then(|v| v.unit.clone());
+                match (&unit, kind) {
+                    (Some(u), Kind::Real) => {
+                        units.insert(u.clone());
+                        empty(&mut w, element, &[("value", text), ("unit", u)])?
+                    }
+                    _ => empty(&mut w, element, &[("value", text)])?,
+                }
+                close(&mut w, "ssv:Parameter")?;
+            }
+            close(&mut w, "ssv:Parameters")?;
+            close(&mut w, "ssv:ParameterSet")?;
+            close(&mut w, "ssd:ParameterValues")?;
+            close(&mut w, "ssd:ParameterBinding")?;
+            close(&mut w, "ssd:ParameterBindings")?;
+        }
+        close(&mut w, "ssd:Component")?;
     }
-    ev(&mut w, Event::End(BytesEnd::new("ssd:Elements")))?;
-    ev(&mut w, Event::Start(BytesStart::new("ssd:Connections")))?;
+    close(&mut w, "ssd:Elements")?;
+    open(&mut w, "ssd:Connections", &[])?;
     for ((ai, av), (bi, bv)) in &connections {
-        let mut c = BytesStart::new("ssd:Connection");
-        c.push_attribute(("startElement", *ai));
-        c.push_attribute(("startConnector", *av));
-        c.push_attribute(("endElement", *bi));
-        c.push_attribute(("endConnector", *bv));
-        ev(&mut w, Event::Empty(c))?;
+        empty(
+            &mut w,
+            "ssd:Connection",
+            &[
+                ("startElement", ai),
+                ("startConnector", av),
+                ("endElement", bi),
+                ("endConnector", bv),
+            ],
+        )?;
     }
-    ev(&mut w, Event::End(BytesEnd::new("ssd:Connections")))?;
-    ev(&mut w, Event::End(BytesEnd::new("ssd:System")))?;
-    ev(
+    close(&mut w, "ssd:Connections")?;
+    let step = format!("{:?}", scenario.simulation.step);
+    open(&mut w, "ssd:Annotations", &[])?;
+    open(&mut w, "ssc:Annotation", &[("type", "org.openmodelica")])?;
+    open(&mut w, "oms:Annotations", &[])?;
+    open(&mut w, "oms:SimulationInformation", &[])?;
+    empty(
         &mut w,
-        Event::End(BytesEnd::new("ssd:SystemStructureDescription")),
+        "oms:FixedStepMaster",
+        &[("description", "oms-ma"), ("stepSize", &step)],
     )?;
+    close(&mut w, "oms:SimulationInformation")?;
+    close(&mut w, "oms:Annotations")?;
+    close(&mut w, "ssc:Annotation")?;
+    close(&mut w, "ssd:Annotations")?;
+    close(&mut w, "ssd:System")?;
+
+    // Units of the connectors and bound values, as the FMUs define them.
+    open(&mut w, "ssd:Units", &[])?;
+    for name in &units {
+        let u = mds
+            .values()
+            .flat_map(|md| &md.units)
+            .find(|u| &u.name == name)
+            .ok_or_else(|| io(format!("unit '{name}' is not defined by any FMU")))?;
+        open(&mut w, "ssc:Unit", &[("name", name)])?;
+        let mut base: Vec<(&str, String)> = BASE_UNITS
+            .iter()
+            .zip(u.exponents)
+            .filter(|(_, e)| *e != 0)
+            .map(|(b, e)| (*b, e.to_string()))
+            .collect();
+        if u.factor != 1.0 {
+            base.push(("factor", format!("{:?}", u.factor)));
+        }
+        if u.offset != 0.0 {
+            base.push(("offset", format!("{:?}", u.offset)));
+        }
+        let attrs: Vec<(&str, &str)> = base.iter().map(|(k, v)| (*k, v.as_str())).collect();
+        empty(&mut w, "ssc:BaseUnit", &attrs)?;
+        close(&mut w, "ssc:Unit")?;
+    }
+    close(&mut w, "ssd:Units")?;
+
+    let stop = format!("{:?}", scenario.simulation.stop_time);
+    open(
+        &mut w,
+        "ssd:DefaultExperiment",
+        &[("startTime", "0.0"), ("stopTime", &stop)],
+    )?;
+    open(&mut w, "ssd:Annotations", &[])?;
+    open(&mut w, "ssc:Annotation", &[("type", ANNOTATION_TYPE)])?;
+    let algorithm = match scenario.simulation.algorithm {
+        crate::scenario::Algorithm::GaussSeidel => "gauss-seidel",
+        crate::scenario::Algorithm::Jacobi => "jacobi",
+    };
+    empty(
+        &mut w,
+        "cosim:Master",
+        &[("algorithm", algorithm), ("stepSize", &step)],
+    )?;
+    close(&mut w, "ssc:Annotation")?;
+    close(&mut w, "ssd:Annotations")?;
+    close(&mut w, "ssd:DefaultExperiment")?;
+    close(&mut w, "ssd:SystemStructureDescription")?;
     let ssd = w.into_inner();
 
     let file = std::fs::File::create(out)
@@ -126,5 +348,5 @@ pub fn write(
         zip.write_all(&bytes).map_err(io)?;
     }
     zip.finish().map_err(io)?;
-    Ok(())
+    Ok(notes)
 }
