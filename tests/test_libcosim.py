@@ -20,7 +20,6 @@ How libcosim's fixed-step algorithm runs it (libcosim 0.11.2 inside libcosimpy 0
   after k steps: cosim's CSV row at t = k*h. The time-series observer stamps them
   (step k, k*h) and its sample of step 0 holds the values after initialisation (row t = 0).
 """
-import os
 import re
 import subprocess
 import time
@@ -30,7 +29,7 @@ import pytest
 from fmpy import read_model_description
 from fmpy.util import read_csv
 
-from conftest import ROOT
+from conftest import COSIM, coupled_scenario
 
 try:
     from libcosimpy.__about__ import __version__ as libcosimpy_version
@@ -44,7 +43,6 @@ except ImportError as e:
     pytest.skip(f"libcosimpy cannot be imported ({e}): pip install -r tests/requirements.txt",
                 allow_module_level=True)
 
-COSIM = os.path.join(ROOT, "target", "release", "cosim")
 H, STEPS = 1e-4, 1000
 H_NS = 100_000
 VARIABLES = ["car.omega_m1", "car.v", "motor1.T_e"]
@@ -53,37 +51,13 @@ VARIABLES = ["car.omega_m1", "car.v", "motor1.T_e"]
 RTOL = 1e-9
 
 
-def scenario(tmp_path, motor, car, algorithm):
-    conns = ", ".join(f'"motor{k}.T_e -> car.T_m{k}", "car.omega_m{k} -> motor{k}.omega_m"'
-                      for k in range(1, 5))
-    inst = "".join(f'[[instances]]\nname = "motor{k}"\nfmu = "motor"\n[instances.parameters]\n'
-                   f'I_max = 1700.0\n' for k in range(1, 5))
-    s = tmp_path / f"{algorithm}.toml"
-    s.write_text(f"""connections = [{conns}]
-[fmus]
-motor = "{motor}"
-car = "{car}"
-{inst}[[instances]]
-name = "car"
-fmu = "car"
-[instances.parameters]
-m_c = 30000.0
-[simulation]
-step = {H}
-algorithm = "{algorithm}"
-stop_time = {STEPS * H}
-[[record]]
-file = "r.csv"
-interval = {H}
-variables = [{", ".join(f'"{v}"' for v in VARIABLES)}]
-""")
-    return s
-
-
 def run_cosim(tmp_path, motor, car, algorithm):
     out = tmp_path / algorithm
     t0 = time.perf_counter()
-    subprocess.run([COSIM, "simulate", str(scenario(tmp_path, motor, car, algorithm)),
+    subprocess.run([COSIM, "simulate", str(coupled_scenario(
+        tmp_path / f"{algorithm}.toml", motor, car, stop=STEPS * H, step=H, algorithm=algorithm,
+        motor_parameters="I_max = 1700.0", car_parameters="m_c = 30000.0", interval=H,
+        variables=VARIABLES)),
                     "--output-dir", str(out)], check=True, capture_output=True)
     return read_csv(str(out / "r.csv")), time.perf_counter() - t0
 

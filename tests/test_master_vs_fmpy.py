@@ -1,6 +1,5 @@
 """The Rust master (cosim) against a small Python master on fmpy's FMU2Slave driving the
 same two FMUs with the same Gauss-Seidel order and step: the results agree to round-off."""
-import os
 import subprocess
 
 import numpy as np
@@ -8,38 +7,7 @@ from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 from fmpy.util import read_csv
 
-from conftest import ROOT
-
-COSIM = os.path.join(ROOT, "target", "release", "cosim")
-
-
-def scenario(tmp_path, motor, car, stop):
-    conns = ", ".join(f'"motor{k}.T_e -> car.T_m{k}", "car.omega_m{k} -> motor{k}.omega_m"' for k in range(1, 5))
-    inst = "".join(f'[[instances]]\nname = "motor{k}"\nfmu = "motor"\n' for k in range(1, 5))
-    sets = "".join(f'"motor{k}.omega_ref" = 153.0\n' for k in range(1, 5))
-    text = f"""connections = [{conns}]
-[fmus]
-motor = "{motor}"
-car = "{car}"
-{inst}[[instances]]
-name = "car"
-fmu = "car"
-[simulation]
-step = 1e-4
-order = ["motor1", "motor2", "motor3", "motor4", "car"]
-stop_time = {stop}
-[[phases]]
-name = "traction"
-duration = {stop}
-[phases.set]
-{sets}[[record]]
-file = "r.csv"
-interval = 1e-3
-variables = ["car.v", "motor1.T_e", "car.omega_m1"]
-"""
-    p = tmp_path / "s.toml"
-    p.write_text(text)
-    return p
+from conftest import COSIM, coupled_scenario
 
 
 def slave(path, name):
@@ -81,7 +49,7 @@ def python_master(motor, car, stop, h=1e-4):
 
 def test_cosim_equals_a_python_master_on_fmpy(tmp_path, motor_fmu, car_fmu):
     stop = 2.0
-    p = scenario(tmp_path, motor_fmu, car_fmu, stop)
+    p = coupled_scenario(tmp_path / "s.toml", motor_fmu, car_fmu, stop=stop, omega_ref=153.0)
     subprocess.run([COSIM, "simulate", str(p), "--output-dir", str(tmp_path)], check=True, capture_output=True)
     r = read_csv(str(tmp_path / "r.csv"))
     py = python_master(motor_fmu, car_fmu, stop)

@@ -7,7 +7,6 @@ and its ParameterBindings (it takes stop time, step and a parameter set as argum
 defaults to 1 s at 0.01 s), so `simulate_file` below reads them from the file (with fmpy's
 own SSD reader where it parses them) and hands them over: nothing comes from the scenario.
 """
-import os
 import subprocess
 import zipfile
 
@@ -17,9 +16,7 @@ from fmpy.ssp.ssd import Parameter, ParameterSet, read_ssd
 from fmpy.util import read_csv
 from lxml import etree
 
-from conftest import ROOT
-
-COSIM = os.path.join(ROOT, "target", "release", "cosim")
+from conftest import COSIM, coupled_scenario
 NS = {
     "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
     "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
@@ -49,36 +46,13 @@ def simulate_file(ssp):
 
 def test_ssp_carries_values_experiment_units_and_outputs_and_runs_like_cosim_jacobi(
         tmp_path, motor_fmu, car_fmu):
-    conns = ", ".join(f'"motor{k}.T_e -> car.T_m{k}", "car.omega_m{k} -> motor{k}.omega_m"' for k in range(1, 5))
     # A lighter car body and a lower current limit than the FMUs' defaults, a speed reference
     # of the first phase: all three must reach the SSP tool.
-    inst = "".join(f'[[instances]]\nname = "motor{k}"\nfmu = "motor"\n[instances.parameters]\nI_max = 1700.0\n'
-                   for k in range(1, 5))
     stop, h = 0.12, 1e-4
-    sets = ", ".join(f'"motor{k}.omega_ref" = 153.0' for k in range(1, 5))
-    s = tmp_path / "s.toml"
-    s.write_text(f"""connections = [{conns}]
-[fmus]
-motor = "{motor_fmu}"
-car = "{car_fmu}"
-{inst}[[instances]]
-name = "car"
-fmu = "car"
-[instances.parameters]
-m_c = 30000.0
-[simulation]
-step = {h}
-algorithm = "jacobi"
-stop_time = {stop}
-[[phases]]
-name = "traction"
-set = {{ {sets} }}
-duration = {stop}
-[[record]]
-file = "r.csv"
-interval = {h}
-variables = ["car.omega_m1", "car.v", "motor1.T_e", "motor1.i_s_a"]
-""")
+    s = coupled_scenario(tmp_path / "s.toml", motor_fmu, car_fmu, stop=stop, step=h,
+                         algorithm="jacobi", motor_parameters="I_max = 1700.0",
+                         car_parameters="m_c = 30000.0", omega_ref=153.0, interval=h,
+                         variables=["car.omega_m1", "car.v", "motor1.T_e", "motor1.i_s_a"])
     subprocess.run([COSIM, "simulate", str(s), "--output-dir", str(tmp_path)], check=True, capture_output=True)
     ssp = tmp_path / "system.ssp"
     subprocess.run([COSIM, "ssp", str(s), str(ssp)], check=True, capture_output=True)

@@ -438,6 +438,16 @@ static void run_steps(fmi2Component c, double *t, double h, unsigned long from,
 
 /* ---- main ------------------------------------------------------------------------- */
 
+/* The last line of the output (what the FMU logged), then the library unloaded. */
+static int finish(int status)
+{
+    printf("log warnings %d errors %d fatal %d\n", logged[fmi2Warning], logged[fmi2Error],
+           logged[fmi2Fatal]);
+    unload_library();
+    fflush(stdout);
+    return status;
+}
+
 int main(int argc, char **argv)
 {
     const char *binary, *guid, *uri;
@@ -544,11 +554,7 @@ int main(int argc, char **argv)
         if (!checks) {
             must(fmi.Terminate(c), "fmi2Terminate");
             fmi.FreeInstance(c);
-            printf("log warnings %d errors %d fatal %d\n", logged[fmi2Warning],
-                   logged[fmi2Error], logged[fmi2Fatal]);
-            unload_library();
-            fflush(stdout);
-            return 0;
+            return finish(0);
         }
         printf("check serialized-size %lu\n", (unsigned long)size);
 
@@ -638,9 +644,5 @@ int main(int argc, char **argv)
         must(fmi.Terminate(c), "fmi2Terminate");
         fmi.FreeInstance(c);
     }
-    printf("log warnings %d errors %d fatal %d\n", logged[fmi2Warning],
-           logged[fmi2Error], logged[fmi2Fatal]);
-    unload_library();
-    fflush(stdout);
-    return failures ? 1 : 0;
+    return finish(failures ? 1 : 0);
 }
