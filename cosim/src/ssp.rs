@@ -14,7 +14,7 @@
 //!   master's own annotation.
 //!
 //! SSP has no schedule of set-points: a scenario whose later phases change them is written
-//! with the first phase's values, and [`write`] says so in its returned notes.
+//! with the first phase's values, and [`write()`] says so in its returned notes.
 
 use crate::error::{Error, Result};
 use crate::md::{BASE_UNITS, Kind, ModelDescription};
