@@ -39,3 +39,36 @@ impl Polach {
         2.0 * n * mu / PI * kappa * (self.k_a / (1.0 + ka * ka) + atan_over)
     }
 }
+
+/// A tangential contact law: the creep force over the creepage of one contact. The wheel–rail
+/// contact ([`crate::contact`]) sees only this; a new law is a new [`Creep`] variant here and
+/// its parameters in [`crate::setup`].
+pub trait CreepLaw {
+    /// Creep force magnitude over creepage, F/s, at creepage `s` = |ν| (s ≥ 0) and slip
+    /// speed `w` (m/s), for normal force `n` and the Kalker stiffness `gabc` = G·a·b·c
+    /// (the initial slope: F → gabc·s for a law that follows Kalker's linear theory).
+    fn force_per_creepage(&self, s: f64, w: f64, n: f64, gabc: f64) -> f64;
+}
+
+impl CreepLaw for Polach {
+    #[inline]
+    fn force_per_creepage(&self, s: f64, w: f64, n: f64, gabc: f64) -> f64 {
+        Polach::force_per_creepage(self, s, n, gabc, self.mu(w))
+    }
+}
+
+/// The creep laws the car can use.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Creep {
+    /// Polach (2005) with falling friction.
+    Polach(Polach),
+}
+
+impl CreepLaw for Creep {
+    #[inline]
+    fn force_per_creepage(&self, s: f64, w: f64, n: f64, gabc: f64) -> f64 {
+        match self {
+            Creep::Polach(p) => CreepLaw::force_per_creepage(p, s, w, n, gabc),
+        }
+    }
+}

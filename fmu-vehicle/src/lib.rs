@@ -1,18 +1,31 @@
 //! # MotorCar
 //!
-//! The paper's motor car (Section 2.1, Tables 1–2) as an FMI 2.0 Co-Simulation FMU: 66
-//! mechanical DOF ([`dynamics::dof`]), force elements and geometry ([`setup`]), the helical
-//! gear pair after ISO 21771 / ISO 6336-1 ([`gear`]), Hertz contact ([`hertz`]) and Polach
-//! creep forces ([`creep`]), integrated by fixed-step RK4 inside `doStep` ([`model`]).
+//! The paper's motor car (Section 2.1, Tables 1–2) as an FMI 2.0 Co-Simulation FMU, one job
+//! per module:
+//! - [`dof`]: the 66 mechanical DOF and the ODE state layout;
+//! - [`elements`]: force elements (suspension, rods, stops, dampers) and their energy;
+//! - [`contact`]: wheel–rail contact (Hertz normal forces from [`hertz`], tangential forces
+//!   from a creep law of [`creep`], Polach's by default);
+//! - [`drive`]: the drive trains with the helical gear mesh of [`gear`] (ISO 21771 /
+//!   ISO 6336-1);
+//! - [`dynamics`]: the equations of motion assembled from those, and the energy;
+//! - [`integrators`]: RK4 and the multirate scheme;
+//! - [`setup`]: the vehicle built from the parameter values; [`model`]: the FMU.
+//!
 //! The formulation follows `vehicle-model.md`; the equation sheet is `doc/equations.html`.
 //!
 //! Coupling interface: inputs `T_m1…T_m4` (N·m, positive = traction); outputs
 //! `omega_m1…omega_m4` (rad/s), `v` (m/s), `x` (m), and many diagnostics.
 
+pub mod contact;
 pub mod creep;
+pub mod dof;
+pub mod drive;
 pub mod dynamics;
+pub mod elements;
 pub mod gear;
 pub mod hertz;
+pub mod integrators;
 pub mod model;
 pub mod setup;
 pub mod variables;

@@ -3,7 +3,9 @@
 //! step covers a communication step that is not a multiple of the internal step), and writes
 //! the outputs.
 
-use crate::dynamics::{Diag, I_WORK, Multirate, NQ, NY, Vehicle, dof, multirate_step, rk4_step};
+use crate::dof::{self, I_WORK, NQ, NY};
+use crate::dynamics::{Diag, Vehicle};
+use crate::integrators::{Multirate, multirate_step, rk4_step};
 use crate::setup::build;
 use crate::variables::{I, INTEGERS, R, REALS};
 use fmi2::{Context, ModelError, StateError, StateReader, StateWriter, Values, Variable};

@@ -2,8 +2,12 @@
 //! inertias, preloads for static equilibrium, Hertz and gear constants, and the list of
 //! force elements with their attachment points (geometry of `vehicle-model.md` §3).
 
-use crate::creep::Polach;
-use crate::dynamics::{Bilinear, Contact, Drive, Element, Law, NQ, Slot, Vehicle, dof};
+use crate::contact::Contact;
+use crate::creep::{Creep, Polach};
+use crate::dof::{self, NQ};
+use crate::drive::Drive;
+use crate::dynamics::Vehicle;
+use crate::elements::{Attach, Bilinear, Element, Law, Slot};
 use crate::gear::{Gear, GearTable};
 use crate::hertz::hertz;
 use crate::variables::{I, R};
@@ -87,9 +91,10 @@ pub fn polach(v: &Values) -> Polach {
     }
 }
 
-pub fn build(v: &Values) -> Result<Vehicle, ModelError> {
-    // Each parameter's own range is declared in the variable table and checked by the
-    // layer; what is left here are the relations between parameters.
+/// The gear pair from the parameters, refused unless its contact ratios and mesh stiffness
+/// make sense (a relation between parameters; each parameter's own range is declared in the
+/// variable table and checked by the layer).
+fn checked_gear(v: &Values) -> Result<Gear, ModelError> {
     let gear = Gear::new(&gear_table(v));
     if !(gear.eps_alpha > 1.0
         && gear.eps_alpha < 3.0
@@ -106,14 +111,46 @@ pub fn build(v: &Values) -> Result<Vehicle, ModelError> {
             ),
         });
     }
+    Ok(gear)
+}
 
-    let st = statics(v);
-    let g = v[R::g];
-    let (r0, l_c, l_t) = (v[R::r0], v[R::l_c], v[R::l_t]);
+/// Reference points of the car body and the frames (their CoGs with the motors).
+struct Geometry {
+    l_c: f64,
+    l_t: f64,
+    r0: f64,
+    h_c: f64,
+    /// Height of a frame group's CoG (frame and two motors).
+    zf: f64,
+}
+
+impl Geometry {
+    fn new(v: &Values, st: &Statics) -> Geometry {
+        Geometry {
+            l_c: v[R::l_c],
+            l_t: v[R::l_t],
+            r0: v[R::r0],
+            h_c: v[R::h_c],
+            zf: st.frame_group_z,
+        }
+    }
+    fn body(&self, pt: [f64; 3]) -> Attach {
+        Attach::body(dof::BODY, pt, [0.0, 0.0, self.h_c])
+    }
+    fn frame(&self, k: usize, pt: [f64; 3]) -> Attach {
+        Attach::body(dof::frame(k), pt, [[self.l_c, -self.l_c][k], 0.0, self.zf])
+    }
+}
+
+/// The two sides of the car: index and lateral sign (left +1).
+const SIDES: [(usize, f64); 2] = [(0, 1.0), (1, -1.0)];
+
+/// The diagonal mass matrix: bodies with what they carry (frames with the motors,
+/// wheelsets with axle boxes and gearbox), the drive-train inertias.
+fn mass_matrix(v: &Values, st: &Statics, geo: &Geometry, gear: &Gear) -> [f64; NQ] {
+    let (r0, l_t) = (geo.r0, geo.l_t);
     let a_gear = gear.centre_distance;
     let m_mot = v[R::m_st] + v[R::m_rot];
-
-    // Diagonal mass matrix.
     let mut mass = [0.0; NQ];
     mass[..6].copy_from_slice(&[
         v[R::m_c],
@@ -123,7 +160,7 @@ pub fn build(v: &Values) -> Result<Vehicle, ModelError> {
         v[R::Iyy_c],
         v[R::Izz_c],
     ]);
-    let zf = st.frame_group_z;
+    let zf = geo.zf;
     let dzf = v[R::h_f] - zf;
     let dzm = r0 - zf;
     let dxm = l_t - a_gear; // motor axis from the bogie centre
@@ -157,27 +194,28 @@ pub fn build(v: &Values) -> Result<Vehicle, ModelError> {
         mass[dof::pinion(j)] = v[R::J_p];
         mass[dof::rotor(j)] = v[R::J_rot];
     }
+    mass
+}
 
-    let body_ref = [0.0, 0.0, v[R::h_c]];
-    let body = |pt: [f64; 3]| Vehicle::attach_body(dof::BODY, pt, body_ref);
-    let frame_ref = |k: usize| [[l_c, -l_c][k], 0.0, zf];
-    let frame = |k: usize, pt: [f64; 3]| Vehicle::attach_body(dof::frame(k), pt, frame_ref(k));
-    let mut el = Vec::new();
+/// Primary suspension (vertical coil and damper, radial arm node per axle box), gearbox
+/// hanger rods and the gearbox weights at their CoGs, appended to `el`.
+fn primary_suspension(v: &Values, st: &Statics, geo: &Geometry, el: &mut Vec<Element>) {
+    let (r0, l_c, l_t) = (geo.r0, geo.l_c, geo.l_t);
+    let (y_p, y_d, e_gb, g) = (v[R::y_p], v[R::y_d], v[R::e_gb], v[R::g]);
     let primary_damper = Bilinear {
         c1: v[R::cz_p],
         vk: v[R::vk_p],
         c2: v[R::cz_p2],
     };
-    let sides = [(0usize, 1.0f64), (1, -1.0)];
     for j in 0..4 {
         let (x, sigma, k) = axle(l_c, l_t, j);
         let w_ref = [x, 0.0, r0];
-        for (side, s) in sides {
+        for (side, s) in SIDES {
             let ab = dof::axle_box(j, side);
             let pc = [x, y_p * s, v[R::h_p]];
             el.push(Element {
-                i: Vehicle::attach_slaved(j, ab, pc, w_ref),
-                j: frame(k, pc),
+                i: Attach::slaved(j, ab, pc, w_ref),
+                j: geo.frame(k, pc),
                 law: Law::Axis {
                     axis: 2,
                     k: v[R::kz_p],
@@ -188,8 +226,8 @@ pub fn build(v: &Values) -> Result<Vehicle, ModelError> {
             });
             let pa = [x - v[R::x_arm] * sigma, y_p * s, r0];
             el.push(Element {
-                i: Vehicle::attach_slaved(j, ab, pa, w_ref),
-                j: frame(k, pa),
+                i: Attach::slaved(j, ab, pa, w_ref),
+                j: geo.frame(k, pa),
                 law: Law::Spring {
                     k: [v[R::kx_p], v[R::ky_p], v[R::kx_p]],
                     f0: [0.0; 3],
@@ -200,8 +238,8 @@ pub fn build(v: &Values) -> Result<Vehicle, ModelError> {
         }
         let ph = [x - v[R::L_h] * sigma, y_d, r0];
         el.push(Element {
-            i: frame(k, ph),
-            j: Vehicle::attach_slaved(j, dof::gearbox(j), ph, w_ref),
+            i: geo.frame(k, ph),
+            j: Attach::slaved(j, dof::gearbox(j), ph, w_ref),
             law: Law::Axis {
                 axis: 2,
                 k: v[R::k_h],
@@ -211,7 +249,7 @@ pub fn build(v: &Values) -> Result<Vehicle, ModelError> {
             slot: Slot::None,
         });
         let pg = [x - e_gb * sigma, y_d, r0];
-        let gearbox = Vehicle::attach_slaved(j, dof::gearbox(j), pg, w_ref);
+        let gearbox = Attach::slaved(j, dof::gearbox(j), pg, w_ref);
         el.push(Element {
             i: gearbox,
             j: gearbox,
@@ -221,6 +259,12 @@ pub fn build(v: &Values) -> Result<Vehicle, ModelError> {
             slot: Slot::None,
         });
     }
+}
+
+/// Secondary suspension (air springs, vertical, lateral and anti-yaw dampers, lateral bump
+/// stops, traction rods) between the frames and the car body, appended to `el`.
+fn secondary_suspension(v: &Values, st: &Statics, geo: &Geometry, el: &mut Vec<Element>) {
+    let l_c = geo.l_c;
     let sv_damper = Bilinear {
         c1: v[R::c_sv],
         vk: v[R::vk_sv],
@@ -238,11 +282,11 @@ pub fn build(v: &Values) -> Result<Vehicle, ModelError> {
     };
     for k in 0..2 {
         let xk = [l_c, -l_c][k];
-        for (side, s) in sides {
+        for (side, s) in SIDES {
             let pa = [xk, v[R::y_as] * s, v[R::h_as]];
             el.push(Element {
-                i: frame(k, pa),
-                j: body(pa),
+                i: geo.frame(k, pa),
+                j: geo.body(pa),
                 law: Law::Spring {
                     k: [v[R::kxy_as], v[R::kxy_as], v[R::kz_as]],
                     f0: [0.0, 0.0, st.air_spring],
@@ -252,8 +296,8 @@ pub fn build(v: &Values) -> Result<Vehicle, ModelError> {
             });
             let pd = [xk, v[R::y_sv] * s, v[R::h_as]];
             el.push(Element {
-                i: frame(k, pd),
-                j: body(pd),
+                i: geo.frame(k, pd),
+                j: geo.body(pd),
                 law: Law::Axis {
                     axis: 2,
                     k: 0.0,
@@ -264,8 +308,8 @@ pub fn build(v: &Values) -> Result<Vehicle, ModelError> {
             });
             let py = [xk, v[R::y_yd] * s, v[R::h_sec]];
             el.push(Element {
-                i: frame(k, py),
-                j: body(py),
+                i: geo.frame(k, py),
+                j: geo.body(py),
                 law: Law::Maxwell {
                     axis: 0,
                     slot: 2 * k + side,
@@ -277,8 +321,8 @@ pub fn build(v: &Values) -> Result<Vehicle, ModelError> {
         }
         let pc = [xk, 0.0, v[R::h_sec]];
         el.push(Element {
-            i: frame(k, pc),
-            j: body(pc),
+            i: geo.frame(k, pc),
+            j: geo.body(pc),
             law: Law::Axis {
                 axis: 1,
                 k: 0.0,
@@ -288,8 +332,8 @@ pub fn build(v: &Values) -> Result<Vehicle, ModelError> {
             slot: Slot::None,
         });
         el.push(Element {
-            i: frame(k, pc),
-            j: body(pc),
+            i: geo.frame(k, pc),
+            j: geo.body(pc),
             law: Law::Stop {
                 axis: 1,
                 gap: v[R::gap_stop],
@@ -299,8 +343,8 @@ pub fn build(v: &Values) -> Result<Vehicle, ModelError> {
             slot: Slot::None,
         });
         el.push(Element {
-            i: frame(k, pc),
-            j: body(pc),
+            i: geo.frame(k, pc),
+            j: geo.body(pc),
             law: Law::Axis {
                 axis: 0,
                 k: v[R::k_tr],
@@ -310,7 +354,12 @@ pub fn build(v: &Values) -> Result<Vehicle, ModelError> {
             slot: Slot::TractionRod(k),
         });
     }
+}
 
+/// Wheel–rail contact: Hertz constants at the static wheel load, Kalker's coefficients,
+/// the creep law of the rail condition.
+fn contact(v: &Values, st: &Statics) -> Contact {
+    let r0 = v[R::r0];
     let (young, nu) = (v[R::E_wr], v[R::nu_wr]);
     let hz = hertz(
         1.0 / (2.0 * r0),
@@ -319,7 +368,7 @@ pub fn build(v: &Values) -> Result<Vehicle, ModelError> {
         nu,
         st.wheel,
     );
-    let contact = Contact {
+    Contact {
         lambda: v[R::lambda],
         b0: v[R::b0],
         r0,
@@ -333,9 +382,12 @@ pub fn build(v: &Values) -> Result<Vehicle, ModelError> {
         c11: v[R::C11],
         c22: v[R::C22],
         v_eps: v[R::v_eps],
-        polach: polach(v),
-    };
-    let drive = Drive {
+        creep: Creep::Polach(polach(v)),
+    }
+}
+
+fn drive(v: &Values, gear: Gear) -> Drive {
+    Drive {
         gear,
         z_pinion: v[R::z_p],
         c_mesh: v[R::c_mesh],
@@ -345,18 +397,42 @@ pub fn build(v: &Values) -> Result<Vehicle, ModelError> {
         c_c: v[R::c_c],
         k_gw: v[R::k_gw],
         c_gw: v[R::c_gw],
-    };
+    }
+}
+
+/// Weights acting at the reference points: body, frame groups, wheelset groups (the
+/// gearbox's weight is an element at its CoG).
+fn weights(v: &Values, st: &Statics) -> Vec<(usize, f64)> {
+    let g = v[R::g];
     let mut weights = vec![(dof::BODY + 2, v[R::m_c] * g)];
     for k in 0..2 {
         weights.push((dof::frame(k) + 2, st.frame_group_mass * g));
     }
     for j in 0..4 {
-        weights.push((dof::wheelset(j) + 2, (mw - v[R::m_gb]) * g));
+        weights.push((
+            dof::wheelset(j) + 2,
+            (st.wheelset_group_mass - v[R::m_gb]) * g,
+        ));
     }
+    weights
+}
+
+/// The vehicle from the parameter values (the layer has checked each against its range).
+pub fn build(v: &Values) -> Result<Vehicle, ModelError> {
+    let gear = checked_gear(v)?;
+    let st = statics(v);
+    let geo = Geometry::new(v, &st);
+    let mass = mass_matrix(v, &st, &geo, &gear);
+    let mut el = Vec::new();
+    primary_suspension(v, &st, &geo, &mut el);
+    secondary_suspension(v, &st, &geo, &mut el);
+    let contact = contact(v, &st);
+    let drive = drive(v, gear);
+    let weights = weights(v, &st);
     // Eq. (15) with v in m/s: w = a + b (3.6 v) + c (3.6 v)².
     let resistance = [v[R::res_a], v[R::res_b] * 3.6, v[R::res_c] * 3.6 * 3.6];
     // Elements of the secondary suspension have both ends on the frames and the body.
-    let on_body_or_frame = |a: &crate::dynamics::Attach| {
+    let on_body_or_frame = |a: &Attach| {
         a.pitch_dof() == dof::BODY + 4
             || a.pitch_dof() == dof::frame(0) + 4
             || a.pitch_dof() == dof::frame(1) + 4

@@ -5,9 +5,12 @@
 mod common;
 
 use common::{Car, defaults, start};
-use fmu_vehicle::dynamics::{NQ, NY, Vehicle, dof, rk4_step};
+use fmu_vehicle::creep::Creep;
+use fmu_vehicle::dof::{self, NQ, NY};
+use fmu_vehicle::dynamics::Vehicle;
 use fmu_vehicle::gear::Gear;
 use fmu_vehicle::hertz::hertz;
+use fmu_vehicle::integrators::rk4_step;
 use fmu_vehicle::setup::{build, gear_table};
 use fmu_vehicle::variables::{I, R};
 use std::f64::consts::PI;
@@ -407,15 +410,13 @@ fn adhesion_limit_and_polach_curve() {
         p[I::adhesion] = adhesion;
         let v = build(&p).unwrap();
         let c = &v.contact;
+        let Creep::Polach(polach) = c.creep;
         let speed = 100.0 / 3.6;
         let mut best = (0.0, 0.0);
         for k in 1..4000 {
             let s = k as f64 * 2.5e-5;
-            let mu = c.polach.mu(s * speed);
-            let f = c
-                .polach
-                .force_per_creepage(s, c.n0, c.shear * c.a0 * c.b0_semi * c.c11, mu)
-                * s;
+            let mu = polach.mu(s * speed);
+            let f = polach.force_per_creepage(s, c.n0, c.shear * c.a0 * c.b0_semi * c.c11, mu) * s;
             if f / c.n0 > best.0 {
                 best = (f / c.n0, s);
             }
@@ -425,13 +426,9 @@ fn adhesion_limit_and_polach_curve() {
             "adhesion {adhesion}: peak {best:?}"
         );
         let f11 = c.shear * c.a0 * c.b0_semi * c.c11;
-        let slope = c.polach.force_per_creepage(
-            1e-9,
-            c.n0,
-            c.shear * c.a0 * c.b0_semi * c.c11,
-            c.polach.mu0,
-        );
-        let expected = 0.5 * (c.polach.k_a + c.polach.k_s) * f11;
+        let slope =
+            polach.force_per_creepage(1e-9, c.n0, c.shear * c.a0 * c.b0_semi * c.c11, polach.mu0);
+        let expected = 0.5 * (polach.k_a + polach.k_s) * f11;
         assert!((slope - expected).abs() < 1e-6 * expected);
     }
 }
