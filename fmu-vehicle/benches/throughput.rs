@@ -60,11 +60,20 @@ fn main() {
     // Interleave the two integrators so that machine noise hits both alike.
     let (mut multi, mut single) = (Vec::new(), Vec::new());
     let mut v = 0.0;
+    // PROFILE_ONLY=multirate|single runs one integrator (for a profiler), printing nothing.
+    let only = std::env::var("PROFILE_ONLY").ok();
     for _ in 0..reps {
-        let (w, vv) = run(seconds, 1);
-        multi.push(w);
-        v = vv;
-        single.push(run(seconds, 0).0);
+        if only.as_deref() != Some("single") {
+            let (w, vv) = run(seconds, 1);
+            multi.push(w);
+            v = vv;
+        }
+        if only.as_deref() != Some("multirate") {
+            single.push(run(seconds, 0).0);
+        }
+    }
+    if only.is_some() {
+        return;
     }
     let median = |w: &mut Vec<f64>| {
         w.sort_by(f64::total_cmp);

@@ -56,6 +56,7 @@ impl Drive {
     }
 
     /// The forces of drive `j` with motor torque `t_m` into `f`, its powers into `powers`.
+    #[inline]
     pub fn forces(
         &self,
         j: usize,

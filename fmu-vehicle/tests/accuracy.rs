@@ -22,12 +22,11 @@ struct Run {
 }
 
 fn run(v0: f64, torque: f64, duration: f64, reference: bool) -> Run {
-    let (reals, ints): (Vec<(R, f64)>, Vec<(I, i32)>) = if reference {
-        (vec![(R::v0, v0), (R::h_int, 1e-5)], vec![(I::multirate, 0)])
+    let mut car = if reference {
+        Car::new(&[(R::v0, v0), (R::h_int, 1e-5)], &[(I::multirate, 0)])
     } else {
-        (vec![(R::v0, v0)], vec![])
+        Car::new(&[(R::v0, v0)], &[])
     };
-    let mut car = Car::new(&reals, &ints);
     car.torque(torque);
     let mut r = Run {
         v: Vec::new(),
@@ -75,7 +74,10 @@ fn check(name: &str, v0: f64, torque: f64, duration: f64) {
         prod.residual, prod.work, refr.residual
     );
     assert!(speed < 1e-4, "{name}: car speed off by {speed:e}");
-    assert!(rotors < 2e-3, "{name}: rotor speeds off by {rotors:e} (RMS)");
+    assert!(
+        rotors < 2e-3,
+        "{name}: rotor speeds off by {rotors:e} (RMS)"
+    );
     assert!(mesh < 2e-3, "{name}: mesh forces off by {mesh:e} (RMS)");
     assert!(
         prod.residual.abs() < 1e-5 * prod.work.max(1e5),
