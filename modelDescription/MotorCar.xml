@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MotorCar" guid="{f286a834-d63e-0dfe-df38-2ecf968a0ecf}" description="High-speed train motor car, 66 DOF (Table 2): car body, 2 bogie frames, 4 wheelsets, 8 axle boxes, 4 gearboxes, gears, pinions and motor rotors; nonlinear suspension, time-varying helical gear mesh (ISO 6336), Hertz + Polach wheel-rail contact, running resistance Eq. (15)" author="The traction-drive-fmu developers" version="0.1.0" copyright="Copyright (c) 2026 The traction-drive-fmu developers" license="MIT OR Apache-2.0 (LICENSE-MIT, LICENSE-APACHE); third-party licences in documentation/licenses/" generationTool="traction-drive-fmu fmi2 export layer 0.1.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="MotorCar" guid="{19894d8b-1390-c119-3005-f1799cf7cc3e}" description="High-speed train motor car, 66 DOF (Table 2): car body, 2 bogie frames, 4 wheelsets, 8 axle boxes, 4 gearboxes, gears, pinions and motor rotors; nonlinear suspension, time-varying helical gear mesh (ISO 6336), Hertz + Polach wheel-rail contact, running resistance Eq. (15)" author="The traction-drive-fmu developers" version="0.1.0" copyright="Copyright (c) 2026 The traction-drive-fmu developers" license="MIT OR Apache-2.0 (LICENSE-MIT, LICENSE-APACHE); third-party licences in documentation/licenses/" generationTool="traction-drive-fmu fmi2 export layer 0.1.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="MotorCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -290,10 +290,10 @@
     <ScalarVariable name="c_h" valueReference="64" description="Gearbox hanger rod damping. [E]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0.0" max="10000000.0" start="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="k_gw" valueReference="65" description="Gear-axle restraint torsional stiffness (stiff press fit). [E] vehicle-model.md 40 x k_m rb2^2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k_gw" valueReference="65" description="Gear-axle restraint torsional stiffness (stiff press fit), with gear_seat = 0. [E] vehicle-model.md 40 x k_m rb2^2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="3000000.0" max="3000000000000.0" start="3000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="c_gw" valueReference="66" description="Gear-axle restraint torsional damping (5 %). [E]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="c_gw" valueReference="66" description="Gear-axle restraint torsional damping (5 %), with gear_seat = 0. [E]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0.0" max="9400000.0" start="9400.0"/>
     </ScalarVariable>
     <ScalarVariable name="c_mesh" valueReference="67" description="Gear mesh damping along the line of action. [P] Table 1 (unit read as N.s/m)" causality="parameter" variability="fixed" initial="exact">
@@ -404,8 +404,8 @@
     <ScalarVariable name="v0" valueReference="102" description="Initial forward speed of the whole car (all bodies, wheels rolling without creep, drive train turning accordingly), m/s; 0 = start at rest as in the paper; within +-125 m/s (450 km/h, beyond any service speed). [E]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" displayUnit="km/h" min="-125.0" max="125.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="h_int" valueReference="103" description="Fixed internal RK4 step of the integrator, s. [E] vehicle-model.md section 10: 5e-5 s keeps the 1.6 kHz pinion-on-mesh mode accurate (12 steps a period) and the creep law stable; 2e-5 s gives the same results to 1e-5" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" displayUnit="us" min="1e-6" max="0.001" start="5e-5"/>
+    <ScalarVariable name="h_int" valueReference="103" description="Largest internal RK4 step of the integrator, s; below walking speed the step shrinks further to resolve the creep modes (rate 2 K r0^2 / (J v_hat), 3e4 /s at rest). [E] with gear_seat = 1 the fastest mode is the 1.6 kHz pinion on the mesh: 1e-4 s keeps car speed within 1e-9 and mesh forces within 1e-3 (RMS) of RK4 at 1e-5 s (fmu-vehicle/tests/accuracy.rs); with gear_seat = 0 the 5 kHz gear-seat mode needs 5e-5 s" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" displayUnit="us" min="1e-6" max="0.001" start="0.0001"/>
     </ScalarVariable>
     <ScalarVariable name="T_m1" valueReference="104" description="Motor 1 air-gap torque on its rotor, N.m, positive = traction (acts -T_m about +y on the rotor, +T_m on the bogie frame)" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
@@ -728,10 +728,13 @@
     <ScalarVariable name="W_net" valueReference="210" description="Integral of motor and resistance power minus all dissipation since initialisation, J (E_mech - E_mech(0) - W_net is the energy residual)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="multirate" valueReference="0" description="Integrator: 1 = multirate RK4 (drive trains at h_int, everything else at 2 h_int, contact torque on the spins linearised over the slow step), 0 = single-rate RK4 of all 66 DOF at h_int. [E]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="multirate" valueReference="0" description="Integrator: 0 = single-rate RK4 of all 66 DOF at h_int; 1 = multirate RK4 (drive trains at h_int, everything else at 2 h_int, contact torque on the spins linearised over the slow step: faster with gear_seat = 0, first-order accurate in the coupling; a communication step shorter than 2 h_int is stepped single-rate). [E]" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="gear_seat" valueReference="1" description="How each gear sits on its axle: 1 = rigidly (a constraint: the gear turns with its wheelset, whose spin inertia includes the gear&apos;s; T_gear_axle is the constraint torque; k_gw and c_gw are not used; the gear keeps its coordinate, so the state has the paper&apos;s 66 coordinates with 62 independent); 0 = through the torsional restraint k_gw, c_gw, whose 5 kHz mode only holds the gear on its axle and needs h_int &lt;= 5e-5 s. [E] the press fit is stiff: the two differ by about 1e-3 in mesh force and under 1e-6 in car speed" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="adhesion" valueReference="1" description="Rail condition of the Polach creep law: 0 = dry, 1 = wet. [M] Polach 2005 parameter sets" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="adhesion" valueReference="2" description="Rail condition of the Polach creep law: 0 = dry, 1 = wet. [M] Polach 2005 parameter sets" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
   </ModelVariables>

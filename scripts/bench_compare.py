@@ -6,8 +6,8 @@ both medians and their ratio.
 
 The baseline is checked out into target/bench-base/<rev> (a git worktree) and built there
 once; a later call with the same revision reuses it. Figures: TractionMotor (10 s traction
-window, Ts = 20 us) and MotorCar multirate and single-rate (100 km/h hold, h = 1e-4 s), each
-in simulated seconds per wall second ("x real time").
+window, Ts = 20 us) and MotorCar with its default integrator and its bench's baseline one
+(100 km/h hold, h = 1e-4 s), each in simulated seconds per wall second ("x real time").
 """
 
 import argparse
@@ -67,8 +67,10 @@ def main():
     sha, tree = baseline_tree(a.rev)
     base = executables(tree, os.path.join(tree, "target"))
     new = executables(ROOT, os.path.join(ROOT, "target"))
+    # The figures in the order each revision's bench prints them: MotorCar's first is its
+    # default integrator set-up, the second its bench's baseline set-up.
     names = {"fmu-motor": ["TractionMotor"],
-             "fmu-vehicle": ["MotorCar multirate", "MotorCar single-rate"]}
+             "fmu-vehicle": ["MotorCar default integrator", "MotorCar bench baseline integrator"]}
     samples = {}  # (name, which) -> list
     for _ in range(a.reps):
         for package, args in BENCHES:

@@ -179,12 +179,13 @@ fn an_fmu_that_is_not_co_simulation_or_fails_a_step_is_named() {
     });
     let e = Fmu::load(&path).err().unwrap().to_string();
     assert!(e.contains("not a Co-Simulation FMU"), "{e}");
-    // A step that fails: an internal step far beyond the car's stability limit.
+    // A step that fails: an internal step far beyond the car's stability limit (at speed: at
+    // rest the car's creep-step rule would take smaller steps).
     let body = "[simulation]\nstep = 1e-2\nstop_time = 2.0\n";
     let p = scenario(&dir, body, &coupling());
     let text = std::fs::read_to_string(&p).unwrap().replace(
         "name = \"car\"\nfmu = \"car\"\n",
-        "name = \"car\"\nfmu = \"car\"\nparameters = { h_int = 1e-3 }\n",
+        "name = \"car\"\nfmu = \"car\"\nparameters = { h_int = 1e-3, v0 = 30.0 }\n",
     );
     std::fs::write(&p, text).unwrap();
     // The car's speeds run away; the first instance to step on them fails and is named

@@ -2,7 +2,8 @@
 //! car starts running at 100 km/h (parameter v0) with the hold torque of 69 N·m per motor;
 //! communication step 1e-4 s; per step fmi2SetReal(T_m1..4), fmi2DoStep,
 //! fmi2GetReal(omega_m1..4, v). Prints the median over repetitions in simulated seconds per
-//! wall second. `cargo bench -p fmu-vehicle --bench throughput [-- SECONDS REPS]`
+//! wall second, for the default integrator set-up and, as the baseline in the same run, the
+//! former one. `cargo bench -p fmu-vehicle --bench throughput [-- SECONDS REPS]`
 
 use fmi2::types::*;
 use fmu_vehicle::fmi2_exports::*;
@@ -10,7 +11,14 @@ use fmu_vehicle::variables::R;
 use std::ffi::CString;
 use std::time::Instant;
 
-fn run(seconds: f64, multirate: i32) -> (f64, f64) {
+/// An integrator set-up: (multirate, gear_seat, h_int).
+type Setup = (i32, i32, f64);
+/// The defaults: rigid gear seat, single-rate RK4 at 1e-4 s.
+const DEFAULT: Setup = (0, 1, 1e-4);
+/// The former defaults, as the baseline: compliant seat, multirate at 5e-5 s.
+const FORMER: Setup = (1, 0, 5e-5);
+
+fn run(seconds: f64, (multirate, seat, h_int): Setup) -> (f64, f64) {
     let cb = fmi2CallbackFunctions::NONE;
     let guid = CString::new(fmi2::guid::guid::<fmu_vehicle::MotorCar>()).unwrap();
     let h = 1e-4;
@@ -31,10 +39,10 @@ fn run(seconds: f64, multirate: i32) -> (f64, f64) {
         assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
         assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
         assert_eq!(fmi2SetReal(c, &R::v0.vr(), 1, &(100.0 / 3.6)), fmi2OK);
-        assert_eq!(
-            fmi2SetInteger(c, &fmu_vehicle::variables::I::multirate.vr(), 1, &multirate),
-            fmi2OK
-        );
+        let int = |i: fmu_vehicle::variables::I, x: i32| fmi2SetInteger(c, &i.vr(), 1, &x);
+        assert_eq!(int(fmu_vehicle::variables::I::multirate, multirate), fmi2OK);
+        assert_eq!(int(fmu_vehicle::variables::I::gear_seat, seat), fmi2OK);
+        assert_eq!(fmi2SetReal(c, &R::h_int.vr(), 1, &h_int), fmi2OK);
         assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
         let t_hold = [69.0; 4];
         let n = (seconds / h).round() as usize;
@@ -57,19 +65,19 @@ fn main() {
         .collect();
     let seconds: f64 = args.first().and_then(|s| s.parse().ok()).unwrap_or(2.0);
     let reps: usize = args.get(1).and_then(|s| s.parse().ok()).unwrap_or(3);
-    // Interleave the two integrators so that machine noise hits both alike.
-    let (mut multi, mut single) = (Vec::new(), Vec::new());
+    // Interleave the two set-ups so that machine noise hits both alike.
+    // PROFILE_ONLY=default|former runs one of them (for a profiler), printing nothing.
+    let (mut new, mut old) = (Vec::new(), Vec::new());
     let mut v = 0.0;
-    // PROFILE_ONLY=multirate|single runs one integrator (for a profiler), printing nothing.
     let only = std::env::var("PROFILE_ONLY").ok();
     for _ in 0..reps {
-        if only.as_deref() != Some("single") {
-            let (w, vv) = run(seconds, 1);
-            multi.push(w);
+        if only.as_deref() != Some("former") {
+            let (w, vv) = run(seconds, DEFAULT);
+            new.push(w);
             v = vv;
         }
-        if only.as_deref() != Some("multirate") {
-            single.push(run(seconds, 0).0);
+        if only.as_deref() != Some("default") {
+            old.push(run(seconds, FORMER).0);
         }
     }
     if only.is_some() {
@@ -79,10 +87,10 @@ fn main() {
         w.sort_by(f64::total_cmp);
         w[w.len() / 2]
     };
-    let (m, s1) = (median(&mut multi), median(&mut single));
+    let (m, s1) = (median(&mut new), median(&mut old));
     println!(
-        "MotorCar C ABI, {seconds} s at 100 km/h, 69 N.m per motor, h = 1e-4 s, median of {reps}: multirate {m:.3} s -> {:.1} x real time; \
-         single-rate RK4 {s1:.3} s -> {:.1} x real time (ratio {:.2}); final v {v:.2} m/s",
+        "MotorCar C ABI, {seconds} s at 100 km/h, 69 N.m per motor, h = 1e-4 s, median of {reps}: default (rigid gear seat, single-rate RK4 at 1e-4 s) {m:.3} s -> {:.1} x real time; \
+         former default (compliant seat, multirate at 5e-5 s) {s1:.3} s -> {:.1} x real time (ratio {:.2}); final v {v:.2} m/s",
         seconds / m,
         seconds / s1,
         s1 / m

@@ -93,6 +93,12 @@ impl Contact {
         out
     }
 
+    /// The longitudinal creep stiffness of one wheel at the static load, dF_x/dν at ν = 0, N.
+    pub fn creep_stiffness(&self) -> f64 {
+        self.creep
+            .initial_slope(self.shear * self.a0 * self.b0_semi * self.c11)
+    }
+
     /// Hertz energy of the wheel on side `s` (+1 left, −1 right) of the wheelset whose
     /// first DOF is `w`: 2/5 C_H δ^(5/2), J.
     pub fn wheel_energy(&self, q: &[f64], w: usize, s: f64) -> f64 {

@@ -48,12 +48,20 @@ pub trait CreepLaw {
     /// speed `w` (m/s), for normal force `n` and the Kalker stiffness `gabc` = G·a·b·c
     /// (the initial slope: F → gabc·s for a law that follows Kalker's linear theory).
     fn force_per_creepage(&self, s: f64, w: f64, n: f64, gabc: f64) -> f64;
+
+    /// The initial slope dF/ds at s = 0 for the Kalker stiffness `gabc`, N: the stiffness
+    /// the integrator must resolve at low speed.
+    fn initial_slope(&self, gabc: f64) -> f64;
 }
 
 impl CreepLaw for Polach {
     #[inline]
     fn force_per_creepage(&self, s: f64, w: f64, n: f64, gabc: f64) -> f64 {
         Polach::force_per_creepage(self, s, n, gabc, self.mu(w))
+    }
+
+    fn initial_slope(&self, gabc: f64) -> f64 {
+        0.5 * (self.k_a + self.k_s) * gabc
     }
 }
 
@@ -69,6 +77,12 @@ impl CreepLaw for Creep {
     fn force_per_creepage(&self, s: f64, w: f64, n: f64, gabc: f64) -> f64 {
         match self {
             Creep::Polach(p) => CreepLaw::force_per_creepage(p, s, w, n, gabc),
+        }
+    }
+
+    fn initial_slope(&self, gabc: f64) -> f64 {
+        match self {
+            Creep::Polach(p) => p.initial_slope(gabc),
         }
     }
 }

@@ -19,6 +19,9 @@ pub struct Drive {
     pub c_c: f64,
     pub k_gw: f64,
     pub c_gw: f64,
+    /// The gear is held on its axle rigidly (a constraint applied by the equations of
+    /// motion) instead of through the restraint `k_gw`, `c_gw`.
+    pub rigid_seat: bool,
 }
 
 /// Powers summed over an evaluation of the equations of motion, W.
@@ -96,12 +99,18 @@ impl Drive {
             self.gear.k_mean * slope * self.z_pinion * (qd[b] - qd[p]) / std::f64::consts::TAU;
         powers.parametric += 0.5 * kdot * fe * fe;
 
-        let tg = q[g] - q[spin];
-        let tgd = qd[g] - qd[spin];
-        let t_gw = self.k_gw * tg + self.c_gw * tgd;
+        // With a rigid seat the constraint torque follows from the accelerations
+        // (`Vehicle::rhs_part`); here it is the restraint's.
+        let t_gw = if self.rigid_seat {
+            0.0
+        } else {
+            let tg = q[g] - q[spin];
+            let tgd = qd[g] - qd[spin];
+            powers.dissipated += self.c_gw * tgd * tgd;
+            self.k_gw * tg + self.c_gw * tgd
+        };
         f[g] -= t_gw;
         f[spin] += t_gw;
-        powers.dissipated += self.c_gw * tgd * tgd;
         if let Some(d) = diag {
             d.mesh_force[j] = fm;
             d.mesh_deflection[j] = delta;
@@ -122,7 +131,11 @@ impl Drive {
         [
             0.5 * self.k_c * tw * tw,
             0.5 * self.gear.k_mean * self.gear.shape(turns) * fe * fe,
-            0.5 * self.k_gw * tg * tg,
+            if self.rigid_seat {
+                0.0
+            } else {
+                0.5 * self.k_gw * tg * tg
+            },
         ]
     }
 }

@@ -172,6 +172,15 @@ impl Vehicle {
         };
         f[dof::BODY] += f_res;
 
+        if self.drive.rigid_seat {
+            // The gear's equation is the constraint q_g = q_spin: what acts on the gear acts
+            // on the wheelset, whose inertia includes the gear's.
+            for j in 0..4 {
+                let (g, spin) = (dof::gear(j), dof::wheelset(j) + 4);
+                f[spin] += f[g];
+                f[g] = 0.0;
+            }
+        }
         if fast {
             for &d in &FAST_DOFS {
                 dy[d] = qd[d];
@@ -181,6 +190,18 @@ impl Vehicle {
             dy[..NQ].copy_from_slice(qd);
             for i in 0..NQ {
                 dy[NQ + i] = f[i] * self.inv_mass[i];
+            }
+        }
+        if self.drive.rigid_seat {
+            for j in 0..4 {
+                let (g, spin) = (dof::gear(j), dof::wheelset(j) + 4);
+                dy[NQ + g] = dy[NQ + spin];
+                if let Some(d) = diag.as_deref_mut() {
+                    // The gear's own equation J_g Ω̇ = r_b2 F_m − T_gw gives the torque the
+                    // axle applies through the seat.
+                    d.gear_axle[j] =
+                        self.drive.gear.rb2 * d.mesh_force[j] - self.mass[g] * dy[NQ + spin];
+                }
             }
         }
         dy[I_WORK] =
@@ -197,7 +218,13 @@ impl Vehicle {
     /// terms only.
     pub fn energy(&self, y: &[f64]) -> f64 {
         let (q, qd) = (&y[..NQ], &y[NQ..2 * NQ]);
-        let mut e: f64 = (0..NQ).map(|i| 0.5 * self.mass[i] * qd[i] * qd[i]).sum();
+        // With a rigid seat the gear's kinetic energy is in the spin's (its inertia there).
+        let moving =
+            |i: usize| !(self.drive.rigid_seat && (dof::gear(0)..=dof::gear(3)).contains(&i));
+        let mut e: f64 = (0..NQ)
+            .filter(|&i| moving(i))
+            .map(|i| 0.5 * self.mass[i] * qd[i] * qd[i])
+            .sum();
         for &(i, w) in &self.weights {
             e += w * q[i];
         }

@@ -51,6 +51,28 @@ pub struct Held {
     pub dissipated: f64,
 }
 
+impl Vehicle {
+    /// The largest RK4 step that resolves the fastest creep mode at `y`: a wheelset's spin
+    /// (or its forward motion) relaxing on the creep forces of its two wheels, at the rate
+    /// λ = 2 K r0² / (J v̂) (2 K / (m v̂)), K the creep stiffness of a wheel, v̂ the
+    /// regularised speed. λ grows without bound as the car slows down (at rest, v̂ = v_eps,
+    /// it is 3e4 /s with the sourced set): the step is 1/λ, inside RK4's stability interval
+    /// (2.79) with margin and accurate (a relative error of 1/120 per step at hλ = 1).
+    pub fn creep_step(&self, y: &[f64]) -> f64 {
+        let c = &self.contact;
+        let k = 2.0 * c.creep_stiffness();
+        let mut h = f64::INFINITY;
+        for j in 0..4 {
+            let w = dof::wheelset(j);
+            let xd = y[NQ + w];
+            let v_hat = (xd * xd + c.v_eps * c.v_eps).sqrt();
+            let per_mass = (c.r0 * c.r0 / self.mass[w + 4]).max(1.0 / self.mass[w]);
+            h = h.min(v_hat / (k * per_mass));
+        }
+        h
+    }
+}
+
 /// One classical Runge–Kutta step of size `h` in place; `k` is scratch of four stages and
 /// a temporary.
 pub fn rk4_step(v: &Vehicle, y: &mut [f64], tm: &[f64; 4], h: f64, k: &mut [[f64; NY]; 5]) {

@@ -67,6 +67,11 @@ pub fn set_run(v: &mut Values, first: R, xs: impl IntoIterator<Item = f64>) {
     }
 }
 
+/// The smallest substep the creep-step rule takes, s: the bound of `h_int` (with a creep
+/// regularisation speed far below the sourced one the creep modes are then not resolved,
+/// and a divergence is reported as such).
+const MIN_CREEP_STEP: f64 = 1e-6;
+
 impl MotorCar {
     /// The ODE state (q, q̇, Maxwell forces, work integral).
     pub fn state(&self) -> &[f64] {
@@ -267,13 +272,16 @@ impl fmi2::Model for MotorCar {
             }
             done = n as f64 * big;
         }
-        let n = ((h - done) / self.h * (1.0 + 1e-12)).floor() as usize;
-        for _ in 0..n {
-            rk4_step(veh, &mut self.y, &tm, self.h, &mut self.scratch);
-        }
-        let rest = h - done - n as f64 * self.h;
-        if rest > 1e-9 * self.h {
-            rk4_step(veh, &mut self.y, &tm, rest, &mut self.scratch);
+        // Single-rate RK4 (or the rest of the step after the multirate steps) in equal
+        // substeps of at most h_int, and of at most the creep step where the car is slow.
+        let remaining = h - done;
+        if remaining > 1e-9 * self.h {
+            let step = self.h.min(veh.creep_step(&self.y).max(MIN_CREEP_STEP));
+            let n = (remaining / step * (1.0 - 1e-12)).ceil().max(1.0);
+            fmi2::model::bounded_step(h, remaining / n)?;
+            for _ in 0..n as usize {
+                rk4_step(veh, &mut self.y, &tm, remaining / n, &mut self.scratch);
+            }
         }
         if let Some(i) = self.y.iter().position(|x| !x.is_finite()) {
             let what = if i < NQ {

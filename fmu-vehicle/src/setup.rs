@@ -191,6 +191,10 @@ fn mass_matrix(v: &Values, st: &Statics, geo: &Geometry, gear: &Gear) -> [f64; N
         mass[dof::axle_box(j, 1)] = v[R::J_ab];
         mass[dof::gearbox(j)] = v[R::J_gb];
         mass[dof::gear(j)] = v[R::J_g];
+        if v[I::gear_seat] == 1 {
+            // The gear turns with the wheelset: its inertia is the spin's too.
+            mass[w + 4] += v[R::J_g];
+        }
         mass[dof::pinion(j)] = v[R::J_p];
         mass[dof::rotor(j)] = v[R::J_rot];
     }
@@ -397,6 +401,7 @@ fn drive(v: &Values, gear: Gear) -> Drive {
         c_c: v[R::c_c],
         k_gw: v[R::k_gw],
         c_gw: v[R::c_gw],
+        rigid_seat: v[I::gear_seat] == 1,
     }
 }
 

@@ -96,8 +96,8 @@ fmi2::variable_table! { real: pub enum R, pub static REALS {
     c_c => non_negative(V::parameter("c_c", 300.0, "N.m.s/rad", "Flexible coupling torsional damping. [E]")),
     k_h => positive(V::parameter("k_h", 10000000.0, "N/m", "Gearbox hanger rod stiffness. [E]").display("MN/m")),
     c_h => non_negative(V::parameter("c_h", 10000.0, "N.s/m", "Gearbox hanger rod damping. [E]")),
-    k_gw => positive(V::parameter("k_gw", 3000000000.0, "N.m/rad", "Gear-axle restraint torsional stiffness (stiff press fit). [E] vehicle-model.md 40 x k_m rb2^2")),
-    c_gw => non_negative(V::parameter("c_gw", 9400.0, "N.m.s/rad", "Gear-axle restraint torsional damping (5 %). [E]")),
+    k_gw => positive(V::parameter("k_gw", 3000000000.0, "N.m/rad", "Gear-axle restraint torsional stiffness (stiff press fit), with gear_seat = 0. [E] vehicle-model.md 40 x k_m rb2^2")),
+    c_gw => non_negative(V::parameter("c_gw", 9400.0, "N.m.s/rad", "Gear-axle restraint torsional damping (5 %), with gear_seat = 0. [E]")),
     c_mesh => non_negative(V::parameter("c_mesh", 5000.0, "N.s/m", "Gear mesh damping along the line of action. [P] Table 1 (unit read as N.s/m)")),
     backlash => non_negative(V::parameter("backlash", 0.0, "m", "Gear backlash (dead zone of the mesh deflection, total). [P] Table 1").display("mm")),
     phi0 => V::parameter("phi0", 0.0, "1", "Initial mesh phase (fraction of a base pitch). [E]").range(-1.0, 1.0),
@@ -134,7 +134,7 @@ fmi2::variable_table! { real: pub enum R, pub static REALS {
     res_c => non_negative(V::parameter("res_c", 0.00112, "N.h2/(t.km2)", "Running resistance Eq. (15), quadratic term, N per tonne per (km/h)^2. [P]")),
     g => positive(V::parameter("g", 9.81, "m/s2", "Gravitational acceleration. [S]")),
     v0 => V::parameter("v0", 0.0, "m/s", "Initial forward speed of the whole car (all bodies, wheels rolling without creep, drive train turning accordingly), m/s; 0 = start at rest as in the paper; within +-125 m/s (450 km/h, beyond any service speed). [E]").display("km/h").range(-125.0, 125.0),
-    h_int => V::parameter("h_int", 5e-5, "s", "Fixed internal RK4 step of the integrator, s. [E] vehicle-model.md section 10: 5e-5 s keeps the 1.6 kHz pinion-on-mesh mode accurate (12 steps a period) and the creep law stable; 2e-5 s gives the same results to 1e-5").display("us").range(1e-6, 1e-3),
+    h_int => V::parameter("h_int", 1e-4, "s", "Largest internal RK4 step of the integrator, s; below walking speed the step shrinks further to resolve the creep modes (rate 2 K r0^2 / (J v_hat), 3e4 /s at rest). [E] with gear_seat = 1 the fastest mode is the 1.6 kHz pinion on the mesh: 1e-4 s keeps car speed within 1e-9 and mesh forces within 1e-3 (RMS) of RK4 at 1e-5 s (fmu-vehicle/tests/accuracy.rs); with gear_seat = 0 the 5 kHz gear-seat mode needs 5e-5 s").display("us").range(1e-6, 1e-3),
     T_m1 => V::input("T_m1", 0.0, "N.m", "Motor 1 air-gap torque on its rotor, N.m, positive = traction (acts -T_m about +y on the rotor, +T_m on the bogie frame)"),
     T_m2 => V::input("T_m2", 0.0, "N.m", "Motor 2 air-gap torque on its rotor, N.m, positive = traction (acts -T_m about +y on the rotor, +T_m on the bogie frame)"),
     T_m3 => V::input("T_m3", 0.0, "N.m", "Motor 3 air-gap torque on its rotor, N.m, positive = traction (acts -T_m about +y on the rotor, +T_m on the bogie frame)"),
@@ -245,6 +245,7 @@ fmi2::variable_table! { real: pub enum R, pub static REALS {
 } }
 
 fmi2::variable_table! { integer: pub enum I, pub static INTEGERS {
-    multirate => V::integer_parameter("multirate", 1, "Integrator: 1 = multirate RK4 (drive trains at h_int, everything else at 2 h_int, contact torque on the spins linearised over the slow step), 0 = single-rate RK4 of all 66 DOF at h_int. [E]").range(0.0, 1.0),
+    multirate => V::integer_parameter("multirate", 0, "Integrator: 0 = single-rate RK4 of all 66 DOF at h_int; 1 = multirate RK4 (drive trains at h_int, everything else at 2 h_int, contact torque on the spins linearised over the slow step: faster with gear_seat = 0, first-order accurate in the coupling; a communication step shorter than 2 h_int is stepped single-rate). [E]").range(0.0, 1.0),
+    gear_seat => V::integer_parameter("gear_seat", 1, "How each gear sits on its axle: 1 = rigidly (a constraint: the gear turns with its wheelset, whose spin inertia includes the gear's; T_gear_axle is the constraint torque; k_gw and c_gw are not used; the gear keeps its coordinate, so the state has the paper's 66 coordinates with 62 independent); 0 = through the torsional restraint k_gw, c_gw, whose 5 kHz mode only holds the gear on its axle and needs h_int <= 5e-5 s. [E] the press fit is stiff: the two differ by about 1e-3 in mesh force and under 1e-6 in car speed").range(0.0, 1.0),
     adhesion => V::integer_parameter("adhesion", 0, "Rail condition of the Polach creep law: 0 = dry, 1 = wet. [M] Polach 2005 parameter sets").range(0.0, 1.0),
 } }

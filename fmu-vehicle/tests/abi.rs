@@ -125,9 +125,11 @@ fn nan_torque_and_divergence_are_errors_not_nan_outputs() {
     car.set(R::T_m1, 100.0);
     assert_eq!(unsafe { fmi2DoStep(car.c, 0.0, 1e-4, 1) }, fmi2OK);
 
-    // An internal step far beyond the RK4 stability limit of the 1.6 kHz mesh diverges.
+    // An internal step far beyond the RK4 stability limit of the 1.6 kHz mesh diverges (at
+    // speed: at rest the creep-step rule would take smaller steps).
     let car = Car::new();
     car.set(R::h_int, 1e-3);
+    car.set(R::v0, 30.0);
     assert_eq!(car.init(), fmi2OK);
     car.set(R::T_m1, 2500.0);
     let mut status = fmi2OK;

@@ -252,8 +252,10 @@ fn eigenfrequencies_match_reference_and_free_decay() {
             "vertical mode {reference} Hz: nearest {got} Hz in {f:?}"
         );
     }
-    // Drive-train torsion of one drive, frame held, wheelset spin free: 0, 29.3, 174.9,
-    // 1615.7, 5150 Hz.
+    // Drive-train torsion of one drive, frame held, wheelset spin free, the gear on its
+    // compliant seat (gear_seat = 0): 0, 29.3, 174.9, 1615.7, 5150 Hz.
+    let mut compliant = defaults();
+    compliant[I::gear_seat] = 0;
     let drive = [
         dof::wheelset(0) + 4,
         dof::gear(0),
@@ -261,8 +263,19 @@ fn eigenfrequencies_match_reference_and_free_decay() {
         dof::rotor(0),
         dof::gearbox(0),
     ];
-    let f = frequencies(&v, &drive);
+    let f = frequencies(&build(&compliant).unwrap(), &drive);
     assert_close("drive train", &f, &[0.0, 29.3, 174.9, 1615.7, 5150.0], 0.02);
+    // With the rigid seat (the default) the gear turns with the spin: the 5150 Hz mode of
+    // the gear on its seat is gone, the others stay (the seat is 40 times stiffer than the
+    // mesh, so the mesh mode rises by well under 2 %).
+    let rigid = [
+        dof::wheelset(0) + 4,
+        dof::pinion(0),
+        dof::rotor(0),
+        dof::gearbox(0),
+    ];
+    let f = frequencies(&v, &rigid);
+    assert_close("rigid seat", &f, &[0.0, 29.3, 174.9, 1615.7], 0.02);
     // Free decays of the undamped model (dampers off) agree with the linearisation.
     let mut p = defaults();
     for r in [R::c_sv, R::c_sv2, R::cz_p, R::cz_p2] {
@@ -285,10 +298,10 @@ fn eigenfrequencies_match_reference_and_free_decay() {
     // Frame bounce with everything it drags along (axle boxes, gearboxes on their rods,
     // the drive trains), wheelsets' translations held.
     let mut all = vertical.clone();
+    // (The gear is slaved to the spin with the default rigid seat: not a DOF of its own.)
     all.extend((0..4).flat_map(|j| {
         [
             dof::gearbox(j),
-            dof::gear(j),
             dof::pinion(j),
             dof::rotor(j),
             dof::wheelset(j) + 4,
@@ -471,7 +484,13 @@ fn mesh_frequency_in_the_mesh_force_spectrum() {
 fn multirate_integration_matches_single_rate_rk4() {
     for v0 in [0.0, 20.0] {
         let run = |multirate: i32| {
-            let mut car = Car::new(&[(R::v0, v0)], &[(I::multirate, multirate)]);
+            // The multirate scheme's slow step is 2 h_int: 5e-5 s makes it the 1e-4 s
+            // communication step (with the default 1e-4 s it would not fit and the FMU
+            // would step single-rate).
+            let mut car = Car::new(
+                &[(R::v0, v0), (R::h_int, 5e-5)],
+                &[(I::multirate, multirate)],
+            );
             car.torque(2500.0);
             let mut mesh = 0.0;
             car.run(0.5, |c| mesh += c.get(R::F_mesh1).powi(2));
