@@ -143,9 +143,18 @@ fn check_model_description(path: &Path, md: &ModelDescription) -> Result<()> {
     Ok(())
 }
 
-/// Unpacks the archive into `dir`: regular files and folders only (a symlink entry is
-/// refused: it could point outside), names that stay inside, at most `max_bytes` bytes and
-/// [`MAX_ENTRIES`] entries.
+/// What a run needs of the archive: the model description, this platform's binaries and
+/// the resources. The rest (documentation, licences, the other platforms' binaries) is
+/// checked like everything else but not written out.
+fn needed(rel: &Path) -> bool {
+    rel == Path::new("modelDescription.xml")
+        || rel.starts_with("binaries/linux64")
+        || rel.starts_with("resources")
+}
+
+/// Unpacks what a run needs of the archive ([`needed`]) into `dir`: regular files and
+/// folders only (a symlink entry is refused: it could point outside), names that stay
+/// inside, at most `max_bytes` bytes and [`MAX_ENTRIES`] entries.
 fn extract(
     path: &Path,
     zip: &mut zip::ZipArchive<std::fs::File>,
@@ -172,6 +181,9 @@ fn extract(
         };
         if entry.is_symlink() {
             return Err(fmu_err(path, format!("entry '{name}' is a symbolic link")));
+        }
+        if !needed(&rel) {
+            continue;
         }
         let target = dir.join(rel);
         let io = |e: std::io::Error| {

@@ -155,6 +155,35 @@ fn the_unpack_folder_is_private_and_unpredictable() {
 }
 
 #[test]
+fn only_what_a_run_needs_is_unpacked_and_the_rest_is_still_checked() {
+    let u = unzip(&motor()).unwrap();
+    let d = &u.dir.0;
+    assert!(d.join("modelDescription.xml").is_file());
+    assert!(d.join("binaries/linux64/TractionMotor.so").is_file());
+    assert!(d.join("resources/README.txt").is_file());
+    assert!(!d.join("documentation").exists() && !d.join("binaries/win64").exists());
+    // A hostile entry where nothing is unpacked is refused all the same.
+    let s = scratch("skipped");
+    let p = repack(
+        &s.join("link.fmu"),
+        |x| x,
+        |z| {
+            z.add_symlink(
+                "documentation/evil",
+                "/etc/passwd",
+                SimpleFileOptions::default(),
+            )
+            .unwrap();
+        },
+    );
+    assert!(
+        load_error(&p).contains("symbolic link"),
+        "{}",
+        load_error(&p)
+    );
+}
+
+#[test]
 fn the_resource_uri_is_percent_encoded_and_decodes_back() {
     let path = Path::new("/tmp/a %41 b/résumé/resources");
     let uri = file_uri(path);
