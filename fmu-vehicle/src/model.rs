@@ -22,6 +22,10 @@ pub struct MotorCar {
     energy_stale: bool,
     h: f64,
     multirate: bool,
+    /// The motor torques of the last step (of initialisation before the first): the
+    /// diagnostics are those of the step, whatever the inputs are set to since (no output
+    /// depends directly on an input).
+    tm: [f64; 4],
     /// Integrator scratch (not part of the state).
     scratch: Box<[[f64; NY]; 5]>,
     multirate_scratch: Box<Multirate>,
@@ -126,7 +130,7 @@ impl MotorCar {
         let veh = self.vehicle.as_deref().expect("initialised");
         let mut d = Diag::default();
         let mut dy = [0.0; NY];
-        veh.rhs(&self.y, &Self::inputs(v), &mut dy, Some(&mut d));
+        veh.rhs(&self.y, &self.tm, &mut dy, Some(&mut d));
         (v[R::a_x], v[R::a_y], v[R::a_z]) = (d.accel[0], d.accel[1], d.accel[2]);
         let tan_bb = veh.drive.gear.beta_b.tan();
         set_run(v, R::N1L, d.normal);
@@ -227,6 +231,7 @@ impl fmi2::Model for MotorCar {
             energy_stale: false,
             h: 2e-5,
             multirate: true,
+            tm: [0.0; 4],
             scratch: Box::new([[0.0; NY]; 5]),
             multirate_scratch: Box::default(),
         }
@@ -245,6 +250,7 @@ impl fmi2::Model for MotorCar {
         self.energy0 = veh.energy(&self.y);
         self.h = v[R::h_int];
         self.multirate = v[I::multirate] == 1;
+        self.tm = Self::inputs(v);
         self.vehicle = Some(Box::new(veh));
         self.write_outputs(v);
         Ok(())
@@ -263,26 +269,48 @@ impl fmi2::Model for MotorCar {
             .vehicle
             .as_deref()
             .expect("initialised before stepping");
-        let mut done = 0.0;
-        if self.multirate {
-            let big = 2.0 * self.h;
-            let n = (h / big * (1.0 + 1e-12)).floor() as usize;
-            for _ in 0..n {
-                multirate_step(veh, &mut self.y, &tm, big, &mut self.multirate_scratch);
-            }
-            done = n as f64 * big;
+        // The plan, before anything moves: multirate steps of 2 h_int, then single-rate
+        // substeps of the rest, each at most h_int and the creep step (re-evaluated as the
+        // car's speed changes).
+        let big = 2.0 * self.h;
+        let n_multi = if self.multirate {
+            (h / big * (1.0 + 1e-12)).floor() as usize
+        } else {
+            0
+        };
+        let remaining = h - n_multi as f64 * big;
+        let substep = |y: &[f64]| self.h.min(veh.creep_step(y).max(MIN_CREEP_STEP));
+        let planned = (remaining / substep(&self.y)).ceil();
+        if planned > fmi2::model::MAX_INTERNAL_STEPS {
+            return Err(ModelError::Input {
+                name: "communicationStepSize",
+                value: fmi2::error::show(h),
+                expected: format!(
+                    "a step of at most {:e} internal steps: this one needs {planned:e} substeps of {} s (the creep step of a slow car)",
+                    fmi2::model::MAX_INTERNAL_STEPS,
+                    fmi2::error::show(substep(&self.y))
+                ),
+            });
         }
-        // Single-rate RK4 (or the rest of the step after the multirate steps) in equal
-        // substeps of at most h_int, and of at most the creep step where the car is slow.
-        let remaining = h - done;
-        if remaining > 1e-9 * self.h {
-            let step = self.h.min(veh.creep_step(&self.y).max(MIN_CREEP_STEP));
-            let n = (remaining / step * (1.0 - 1e-12)).ceil().max(1.0);
-            fmi2::model::bounded_step(h, remaining / n)?;
-            for _ in 0..n as usize {
-                rk4_step(veh, &mut self.y, &tm, remaining / n, &mut self.scratch);
+        for _ in 0..n_multi {
+            multirate_step(veh, &mut self.y, &tm, big, &mut self.multirate_scratch);
+        }
+        let mut left = remaining;
+        let mut taken = 0.0;
+        while left > 1e-9 * self.h {
+            // Equal substeps of what is left, at most the substep for the present speed.
+            let n = (left / substep(&self.y) * (1.0 - 1e-12)).ceil().max(1.0);
+            rk4_step(veh, &mut self.y, &tm, left / n, &mut self.scratch);
+            left -= left / n;
+            taken += 1.0;
+            if taken > 2.0 * fmi2::model::MAX_INTERNAL_STEPS {
+                return Err(ModelError::Other(format!(
+                    "fmi2DoStep: more than {:e} substeps in one step (the car slowed into creep modes too stiff for the step)",
+                    2.0 * fmi2::model::MAX_INTERNAL_STEPS
+                )));
             }
         }
+        self.tm = tm;
         if let Some(i) = self.y.iter().position(|x| !x.is_finite()) {
             let what = if i < NQ {
                 "a position"
@@ -318,6 +346,7 @@ impl fmi2::Model for MotorCar {
         w.bool(self.diagnostics_stale);
         w.bool(self.energy_stale);
         w.f64(self.energy0);
+        w.f64s(&self.tm);
         w.f64s(&self.y);
     }
 
@@ -326,6 +355,12 @@ impl fmi2::Model for MotorCar {
         self.diagnostics_stale = r.bool()?;
         self.energy_stale = r.bool()?;
         self.energy0 = r.f64()?;
+        r.f64s_into(&mut self.tm)?;
+        if let Some(t) = self.tm.iter().find(|t| !t.is_finite()) {
+            return Err(StateError::Malformed(format!(
+                "motor torque {t} is not finite"
+            )));
+        }
         r.f64s_into(&mut self.y)?;
         // A state the car can reach: finite, positions, angles and speeds below 1e9 (a
         // wheel turns 2.3e5 rad in 100 km).

@@ -422,8 +422,30 @@ fn weights(v: &Values, st: &Statics) -> Vec<(usize, f64)> {
     weights
 }
 
+/// With the compliant gear seat, the internal step must resolve the seat's own mode (the
+/// gear on `k_gw` against its wheelset): RK4 is stable below hω = 2.79; 2.0 keeps a margin.
+fn check_seat_step(v: &Values) -> Result<(), ModelError> {
+    if v[I::gear_seat] == 1 {
+        return Ok(());
+    }
+    let omega = (v[R::k_gw] * (1.0 / v[R::J_g] + 1.0 / v[R::J_w])).sqrt();
+    let limit = 2.0 / omega;
+    if v[R::h_int] <= limit {
+        return Ok(());
+    }
+    Err(ModelError::Parameter {
+        name: "h_int",
+        value: fmi2::error::show(v[R::h_int]),
+        expected: format!(
+            "at most {limit:.3e} s with gear_seat = 0: the gear's seat mode ({:.0} Hz, from k_gw, J_g, J_w) needs it for RK4 (or gear_seat = 1)",
+            omega / std::f64::consts::TAU
+        ),
+    })
+}
+
 /// The vehicle from the parameter values (the layer has checked each against its range).
 pub fn build(v: &Values) -> Result<Vehicle, ModelError> {
+    check_seat_step(v)?;
     let gear = checked_gear(v)?;
     let st = statics(v);
     let geo = Geometry::new(v, &st);

@@ -256,6 +256,7 @@ fn eigenfrequencies_match_reference_and_free_decay() {
     // compliant seat (gear_seat = 0): 0, 29.3, 174.9, 1615.7, 5150 Hz.
     let mut compliant = defaults();
     compliant[I::gear_seat] = 0;
+    compliant[R::h_int] = 5e-5;
     let drive = [
         dof::wheelset(0) + 4,
         dof::gear(0),
