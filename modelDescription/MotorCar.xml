@@ -845,109 +845,109 @@
       <Unknown index="211" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="109" dependencies="103" dependenciesKind="dependent"/>
-      <Unknown index="110" dependencies="" dependenciesKind=""/>
-      <Unknown index="111" dependencies="103" dependenciesKind="dependent"/>
-      <Unknown index="112" dependencies="" dependenciesKind=""/>
-      <Unknown index="113" dependencies="" dependenciesKind=""/>
-      <Unknown index="114" dependencies="" dependenciesKind=""/>
-      <Unknown index="115" dependencies="" dependenciesKind=""/>
-      <Unknown index="116" dependencies="103" dependenciesKind="dependent"/>
-      <Unknown index="117" dependencies="103" dependenciesKind="dependent"/>
-      <Unknown index="118" dependencies="103" dependenciesKind="dependent"/>
-      <Unknown index="119" dependencies="103" dependenciesKind="dependent"/>
-      <Unknown index="120" dependencies="103" dependenciesKind="dependent"/>
-      <Unknown index="121" dependencies="103" dependenciesKind="dependent"/>
-      <Unknown index="122" dependencies="103" dependenciesKind="dependent"/>
-      <Unknown index="123" dependencies="103" dependenciesKind="dependent"/>
-      <Unknown index="124" dependencies="1 18 22 26 30 32 33 35 83 84 85 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="125" dependencies="1 18 22 26 30 32 33 35 83 84 85 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="126" dependencies="1 18 22 26 30 32 33 35 83 84 85 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="127" dependencies="1 18 22 26 30 32 33 35 83 84 85 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="128" dependencies="1 18 22 26 30 32 33 35 83 84 85 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="129" dependencies="1 18 22 26 30 32 33 35 83 84 85 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="130" dependencies="1 18 22 26 30 32 33 35 83 84 85 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="131" dependencies="1 18 22 26 30 32 33 35 83 84 85 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="132" dependencies="" dependenciesKind=""/>
-      <Unknown index="133" dependencies="" dependenciesKind=""/>
-      <Unknown index="134" dependencies="" dependenciesKind=""/>
-      <Unknown index="135" dependencies="" dependenciesKind=""/>
-      <Unknown index="136" dependencies="" dependenciesKind=""/>
-      <Unknown index="137" dependencies="" dependenciesKind=""/>
-      <Unknown index="138" dependencies="" dependenciesKind=""/>
-      <Unknown index="139" dependencies="" dependenciesKind=""/>
-      <Unknown index="140" dependencies="" dependenciesKind=""/>
-      <Unknown index="141" dependencies="" dependenciesKind=""/>
-      <Unknown index="142" dependencies="" dependenciesKind=""/>
-      <Unknown index="143" dependencies="" dependenciesKind=""/>
-      <Unknown index="144" dependencies="" dependenciesKind=""/>
-      <Unknown index="145" dependencies="" dependenciesKind=""/>
-      <Unknown index="146" dependencies="" dependenciesKind=""/>
-      <Unknown index="147" dependencies="" dependenciesKind=""/>
-      <Unknown index="148" dependencies="" dependenciesKind=""/>
-      <Unknown index="149" dependencies="" dependenciesKind=""/>
-      <Unknown index="150" dependencies="" dependenciesKind=""/>
-      <Unknown index="151" dependencies="" dependenciesKind=""/>
-      <Unknown index="152" dependencies="" dependenciesKind=""/>
-      <Unknown index="153" dependencies="" dependenciesKind=""/>
-      <Unknown index="154" dependencies="" dependenciesKind=""/>
-      <Unknown index="155" dependencies="" dependenciesKind=""/>
-      <Unknown index="156" dependencies="" dependenciesKind=""/>
-      <Unknown index="157" dependencies="" dependenciesKind=""/>
-      <Unknown index="158" dependencies="" dependenciesKind=""/>
-      <Unknown index="159" dependencies="" dependenciesKind=""/>
-      <Unknown index="160" dependencies="70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="161" dependencies="70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="162" dependencies="70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="163" dependencies="70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="164" dependencies="" dependenciesKind=""/>
-      <Unknown index="165" dependencies="" dependenciesKind=""/>
-      <Unknown index="166" dependencies="" dependenciesKind=""/>
-      <Unknown index="167" dependencies="" dependenciesKind=""/>
-      <Unknown index="168" dependencies="" dependenciesKind=""/>
-      <Unknown index="169" dependencies="" dependenciesKind=""/>
-      <Unknown index="170" dependencies="" dependenciesKind=""/>
-      <Unknown index="171" dependencies="" dependenciesKind=""/>
-      <Unknown index="172" dependencies="" dependenciesKind=""/>
-      <Unknown index="173" dependencies="" dependenciesKind=""/>
-      <Unknown index="174" dependencies="" dependenciesKind=""/>
-      <Unknown index="175" dependencies="" dependenciesKind=""/>
-      <Unknown index="176" dependencies="" dependenciesKind=""/>
-      <Unknown index="177" dependencies="" dependenciesKind=""/>
-      <Unknown index="178" dependencies="" dependenciesKind=""/>
-      <Unknown index="179" dependencies="" dependenciesKind=""/>
-      <Unknown index="180" dependencies="" dependenciesKind=""/>
-      <Unknown index="181" dependencies="" dependenciesKind=""/>
-      <Unknown index="182" dependencies="" dependenciesKind=""/>
-      <Unknown index="183" dependencies="" dependenciesKind=""/>
-      <Unknown index="184" dependencies="" dependenciesKind=""/>
-      <Unknown index="185" dependencies="" dependenciesKind=""/>
-      <Unknown index="186" dependencies="" dependenciesKind=""/>
-      <Unknown index="187" dependencies="" dependenciesKind=""/>
-      <Unknown index="188" dependencies="18 102" dependenciesKind="dependent dependent"/>
-      <Unknown index="189" dependencies="18 102" dependenciesKind="dependent dependent"/>
-      <Unknown index="190" dependencies="18 102" dependenciesKind="dependent dependent"/>
-      <Unknown index="191" dependencies="18 102" dependenciesKind="dependent dependent"/>
-      <Unknown index="192" dependencies="15 16 18 22 32 33 35 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="193" dependencies="15 16 18 22 32 33 35 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="194" dependencies="15 16 18 22 32 33 35 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="195" dependencies="15 16 18 22 32 33 35 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="196" dependencies="15 16 18 22 32 33 35 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="197" dependencies="15 16 18 22 32 33 35 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="198" dependencies="15 16 18 22 32 33 35 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="199" dependencies="15 16 18 22 32 33 35 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="200" dependencies="" dependenciesKind=""/>
-      <Unknown index="201" dependencies="" dependenciesKind=""/>
-      <Unknown index="202" dependencies="" dependenciesKind=""/>
-      <Unknown index="203" dependencies="" dependenciesKind=""/>
-      <Unknown index="204" dependencies="" dependenciesKind=""/>
-      <Unknown index="205" dependencies="" dependenciesKind=""/>
-      <Unknown index="206" dependencies="" dependenciesKind=""/>
-      <Unknown index="207" dependencies="" dependenciesKind=""/>
-      <Unknown index="208" dependencies="103" dependenciesKind="dependent"/>
-      <Unknown index="209" dependencies="" dependenciesKind=""/>
-      <Unknown index="210" dependencies="" dependenciesKind=""/>
-      <Unknown index="211" dependencies="" dependenciesKind=""/>
+      <Unknown index="109" dependencies="103 213" dependenciesKind="dependent dependent"/>
+      <Unknown index="110" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="111" dependencies="18 22 26 30 32 33 35 99 100 101 103 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="112" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="113" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="114" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="115" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="116" dependencies="1 71 72 103 213" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="117" dependencies="1 71 72 103 213" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="118" dependencies="1 71 72 103 213" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="119" dependencies="1 71 72 103 213" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="120" dependencies="1 103 213" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="121" dependencies="1 103 213" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="122" dependencies="1 103 213" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="123" dependencies="1 103 213" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="124" dependencies="1 18 22 26 30 32 33 35 83 84 85 102 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="125" dependencies="1 18 22 26 30 32 33 35 83 84 85 102 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="126" dependencies="1 18 22 26 30 32 33 35 83 84 85 102 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="127" dependencies="1 18 22 26 30 32 33 35 83 84 85 102 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="128" dependencies="1 18 22 26 30 32 33 35 83 84 85 102 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="129" dependencies="1 18 22 26 30 32 33 35 83 84 85 102 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="130" dependencies="1 18 22 26 30 32 33 35 83 84 85 102 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="131" dependencies="1 18 22 26 30 32 33 35 83 84 85 102 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="132" dependencies="103 213" dependenciesKind="dependent dependent"/>
+      <Unknown index="133" dependencies="103 213" dependenciesKind="dependent dependent"/>
+      <Unknown index="134" dependencies="103 213" dependenciesKind="dependent dependent"/>
+      <Unknown index="135" dependencies="103 213" dependenciesKind="dependent dependent"/>
+      <Unknown index="136" dependencies="103 213" dependenciesKind="dependent dependent"/>
+      <Unknown index="137" dependencies="103 213" dependenciesKind="dependent dependent"/>
+      <Unknown index="138" dependencies="103 213" dependenciesKind="dependent dependent"/>
+      <Unknown index="139" dependencies="103 213" dependenciesKind="dependent dependent"/>
+      <Unknown index="140" dependencies="103 213" dependenciesKind="dependent dependent"/>
+      <Unknown index="141" dependencies="103 213" dependenciesKind="dependent dependent"/>
+      <Unknown index="142" dependencies="103 213" dependenciesKind="dependent dependent"/>
+      <Unknown index="143" dependencies="103 213" dependenciesKind="dependent dependent"/>
+      <Unknown index="144" dependencies="103 213" dependenciesKind="dependent dependent"/>
+      <Unknown index="145" dependencies="103 213" dependenciesKind="dependent dependent"/>
+      <Unknown index="146" dependencies="103 213" dependenciesKind="dependent dependent"/>
+      <Unknown index="147" dependencies="103 213" dependenciesKind="dependent dependent"/>
+      <Unknown index="148" dependencies="103 213" dependenciesKind="dependent dependent"/>
+      <Unknown index="149" dependencies="103 213" dependenciesKind="dependent dependent"/>
+      <Unknown index="150" dependencies="103 213" dependenciesKind="dependent dependent"/>
+      <Unknown index="151" dependencies="103 213" dependenciesKind="dependent dependent"/>
+      <Unknown index="152" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="153" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="154" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="155" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="156" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="157" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="158" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="159" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="160" dependencies="70 71 72 73 74 75 76 77 78 79 80 81 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="161" dependencies="70 71 72 73 74 75 76 77 78 79 80 81 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="162" dependencies="70 71 72 73 74 75 76 77 78 79 80 81 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="163" dependencies="70 71 72 73 74 75 76 77 78 79 80 81 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="164" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="165" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="166" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="167" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="168" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="169" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="170" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="171" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="172" dependencies="103 213" dependenciesKind="dependent dependent"/>
+      <Unknown index="173" dependencies="103 213" dependenciesKind="dependent dependent"/>
+      <Unknown index="174" dependencies="103 213" dependenciesKind="dependent dependent"/>
+      <Unknown index="175" dependencies="103 213" dependenciesKind="dependent dependent"/>
+      <Unknown index="176" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="177" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="178" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="179" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="180" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="181" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="182" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="183" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="184" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="185" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="186" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="187" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="188" dependencies="18 102 213" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="189" dependencies="18 102 213" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="190" dependencies="18 102 213" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="191" dependencies="18 102 213" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="192" dependencies="15 16 18 22 32 33 35 102 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="193" dependencies="15 16 18 22 32 33 35 102 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="194" dependencies="15 16 18 22 32 33 35 102 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="195" dependencies="15 16 18 22 32 33 35 102 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="196" dependencies="15 16 18 22 32 33 35 102 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="197" dependencies="15 16 18 22 32 33 35 102 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="198" dependencies="15 16 18 22 32 33 35 102 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="199" dependencies="15 16 18 22 32 33 35 102 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="200" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="201" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="202" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="203" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="204" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="205" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="206" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="207" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="208" dependencies="18 22 26 30 32 33 35 99 100 101 103 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="209" dependencies="1 71 72 103 105 106 107 108 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="210" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="211" dependencies="213" dependenciesKind="dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

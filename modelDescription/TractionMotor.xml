@@ -347,7 +347,7 @@
       <Unknown index="54" dependencies="" dependenciesKind=""/>
       <Unknown index="55" dependencies="" dependenciesKind=""/>
       <Unknown index="56" dependencies="8 31" dependenciesKind="dependent dependent"/>
-      <Unknown index="57" dependencies="8 31" dependenciesKind="dependent dependent"/>
+      <Unknown index="57" dependencies="8 31 63" dependenciesKind="dependent dependent dependent"/>
       <Unknown index="58" dependencies="" dependenciesKind=""/>
       <Unknown index="59" dependencies="8 31" dependenciesKind="dependent dependent"/>
       <Unknown index="60" dependencies="" dependenciesKind=""/>

@@ -150,22 +150,42 @@ pub fn parse_resource_location(uri: &str) -> Result<PathBuf, String> {
 ///   (as is `file:////server/share/p`, whose path is no drive), elsewhere an error;
 /// - anything without a scheme is a plain path.
 pub fn resource_path(uri: &str, windows: bool) -> Result<String, String> {
-    let Some(rest) = uri.strip_prefix("file:") else {
+    let scheme = uri.get(..5).filter(|s| s.eq_ignore_ascii_case("file:"));
+    let Some(rest) = scheme.map(|_| &uri[5..]) else {
         if uri.contains("://") {
             return Err(format!("resource location '{uri}' is not a file URI"));
         }
         return Ok(uri.to_string());
     };
-    let rest = percent_decode(rest)?;
-    let (host, path) = match rest.strip_prefix("//") {
+    // The authority is split off before anything is decoded (an encoded '/' is part of a
+    // name, not a separator).
+    let (host, raw_path) = match rest.strip_prefix("//") {
         Some(r) if !r.starts_with('/') => match r.split_once('/') {
-            Some(("localhost", p)) => ("", format!("/{p}")),
             Some((h, p)) => (h, format!("/{p}")),
-            None if r == "localhost" => ("", "/".to_string()),
-            None => (r, "/".to_string()),
+            None => (r, String::new()),
         },
-        _ => ("", rest.clone()),
+        _ => ("", rest.to_string()),
     };
+    let host = percent_decode(host)?;
+    let host = if host.eq_ignore_ascii_case("localhost") {
+        String::new()
+    } else {
+        host
+    };
+    if host.contains(['/', '\\']) {
+        return Err(format!(
+            "resource location '{uri}' names a host with a path separator in it"
+        ));
+    }
+    let path = percent_decode(&raw_path)?;
+    if host.is_empty() && path.is_empty() {
+        return Err(format!("resource location '{uri}' names no folder"));
+    }
+    if !path.is_empty() && !path.starts_with('/') {
+        return Err(format!(
+            "resource location '{uri}' is a relative path in a file URI"
+        ));
+    }
     let local = format!("/{}", path.trim_start_matches('/'));
     if !windows {
         return if host.is_empty() {
@@ -184,19 +204,27 @@ pub fn resource_path(uri: &str, windows: bool) -> Result<String, String> {
             && (b[2] == b':' || b[2] == b'|')
             && (b.len() == 3 || b[3] == b'/')
     };
-    let unc = |h: &str, p: &str| format!("\\\\{h}{}", p.replace('/', "\\"));
-    Ok(if !host.is_empty() {
-        unc(host, &local)
+    let unc = |h: &str, p: &str| {
+        if h.is_empty() {
+            Err(format!(
+                "resource location '{uri}' names a UNC path without a server"
+            ))
+        } else {
+            Ok(format!("\\\\{h}{}", p.replace('/', "\\")))
+        }
+    };
+    if !host.is_empty() {
+        unc(&host, &local)
     } else if drive(&local) {
         let p = local[1..].replacen('|', ":", 1).replace('/', "\\");
-        if p.len() == 2 { p + "\\" } else { p }
-    } else if rest.starts_with("////") {
+        Ok(if p.len() == 2 { p + "\\" } else { p })
+    } else if raw_path.starts_with("////") {
         // `file:////server/share/p`: a UNC path written after an empty authority.
         let (h, p) = local[1..].split_once('/').unwrap_or((&local[1..], ""));
         unc(h, &format!("/{p}"))
     } else {
-        local.replace('/', "\\")
-    })
+        Ok(local.replace('/', "\\"))
+    }
 }
 
 fn percent_decode(s: &str) -> Result<String, String> {
@@ -207,7 +235,9 @@ fn percent_decode(s: &str) -> Result<String, String> {
         if b[i] == b'%' {
             let hex = s
                 .get(i + 1..i + 3)
+                .filter(|h| h.bytes().all(|c| c.is_ascii_hexdigit()))
                 .and_then(|h| u8::from_str_radix(h, 16).ok())
+                .filter(|&c| c != 0)
                 .ok_or_else(|| format!("bad percent-encoding in '{s}'"))?;
             out.push(hex);
             i += 3;
@@ -1284,6 +1314,10 @@ mod tests {
                 r"\\server\share\res",
             ),
             ("relative/res", Some("relative/res"), "relative/res"),
+            ("FILE:///a/c", Some("/a/c"), r"\a\c"),
+            ("file://LOCALHOST/a/c", Some("/a/c"), r"\a\c"),
+            ("file:///a%2Fb/c", Some("/a/b/c"), r"\a\b\c"),
+            ("file:///", Some("/"), r"\"),
         ];
         for (uri, elsewhere, windows) in cases {
             assert_eq!(
@@ -1293,7 +1327,17 @@ mod tests {
             );
             assert_eq!(resource_path(uri, true).as_deref(), Ok(windows), "{uri}");
         }
-        for bad in ["file:///bad%zz", "http://host/res", "file:///%ff"] {
+        for bad in [
+            "file:///bad%zz",
+            "http://host/res",
+            "file:///%ff",
+            "file:///a%+2b",
+            "file:///a%00b",
+            "file:",
+            "file://",
+            "file:rel/x",
+            "file://host%2Fshare/x",
+        ] {
             assert!(resource_path(bad, false).is_err(), "{bad}");
             assert!(resource_path(bad, true).is_err(), "{bad}");
         }

@@ -404,6 +404,7 @@ impl<M: Model> Instance<M> {
     fn initialized(&self, function: &'static str) -> Result<(M, Values), ModelError> {
         check_reals::<M>(&self.values, &self.real_parameters)?;
         check_integers::<M>(&self.values)?;
+        check_reals::<M>(&self.values, &self.real_inputs)?;
         let ctx = Context {
             log: &self.logger,
             resources: self.resources.as_deref(),

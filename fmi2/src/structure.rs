@@ -11,7 +11,10 @@
 //! A known is moved by 10⁻³ and by 5 % of its value (or of 10⁻³ at zero) both ways within
 //! its declared range, integers by one, booleans flipped, at the declared defaults and at
 //! every combination of the mode switches (boolean parameters, integer parameters of at
-//! most four values), so that a dependency that exists in one mode only is found. A value the model refuses counts
+//! most four values), so that a dependency that exists in one mode only is found, and each
+//! also at a generic point with every real known moved off its default (a product with a
+//! known that is zero by default moves only there). A point the model refuses (a mode that
+//! needs other parameter values) is not probed. A value the model refuses counts
 //! as moving every unknown, so an unknown is declared independent of a known only when
 //! every admissible probe left it bit for bit unchanged.
 
@@ -233,21 +236,46 @@ pub fn derive<M: Model>() -> Result<Structure, String> {
     };
     let de = &M::INFO.default_experiment;
     let e = |e: crate::CallError| format!("probing {}: {e}", M::INFO.model_identifier);
+    // Each combination is probed at the declared defaults and at a generic point where
+    // every real known is moved off its default at once (a product with a known that is
+    // zero by default, such as v0·r0 or T_m·ω, moves only there).
+    let generic_point: Vec<(usize, Bits)> = initial_knowns
+        .iter()
+        .filter_map(|&k| match vars[k].1.start {
+            crate::Start::Real(x) => probes(vars[k].1, Bits::Real(x.to_bits()))
+                .first()
+                .map(|&y| (k, y)),
+            _ => None,
+        })
+        .collect();
     for combination in &combinations {
-        let logger = Logger::new(None, std::ptr::null_mut(), "structure", false);
-        let mut i = Instance::<M>::new(logger, true, &guid::<M>(), None)?;
-        for (&m, &x) in modes.iter().zip(combination) {
-            write(&mut i, vars[m].1.kind, vars[m].0, x)?;
-        }
-        i.setup_experiment(de.start_time, None).map_err(e)?;
-        i.enter_initialization_mode().map_err(e)?;
-        union(
-            &mut initial,
-            moved_by(&mut i, &vars, &initial_knowns, &initial_unknowns)?,
-        );
-        // A combination the model refuses has no communication points to probe.
-        if i.exit_initialization_mode().is_ok() && i.do_step(de.start_time, de.step_size).is_ok() {
-            union(&mut direct, moved_by(&mut i, &vars, &inputs, &outputs)?);
+        for generic in [false, true] {
+            let logger = Logger::new(None, std::ptr::null_mut(), "structure", false);
+            let mut i = Instance::<M>::new(logger, true, &guid::<M>(), None)?;
+            for (&m, &x) in modes.iter().zip(combination) {
+                write(&mut i, vars[m].1.kind, vars[m].0, x)?;
+            }
+            for &(k, y) in generic_point.iter().filter(|_| generic) {
+                write(&mut i, vars[k].1.kind, vars[k].0, y)?;
+            }
+            i.setup_experiment(de.start_time, None).map_err(e)?;
+            i.enter_initialization_mode().map_err(e)?;
+            // A point the model refuses (a mode that needs other parameters) is not probed.
+            let refused = initial_unknowns
+                .first()
+                .is_some_and(|&u| read(&mut i, vars[u].1.kind, vars[u].0).is_err());
+            if refused {
+                continue;
+            }
+            union(
+                &mut initial,
+                moved_by(&mut i, &vars, &initial_knowns, &initial_unknowns)?,
+            );
+            if i.exit_initialization_mode().is_ok()
+                && i.do_step(de.start_time, de.step_size).is_ok()
+            {
+                union(&mut direct, moved_by(&mut i, &vars, &inputs, &outputs)?);
+            }
         }
     }
     Ok(Structure {

@@ -178,3 +178,17 @@ fn initialization_mode_serves_the_initial_values_of_what_was_set_so_far() {
     i.exit_initialization_mode().unwrap();
     assert_eq!((read(&mut i, R::y), read(&mut i, R::z)), (-3.0, -1.5));
 }
+
+#[test]
+fn a_non_finite_input_is_refused_at_exit_naming_it_and_the_instance_stays_usable() {
+    let log = Logger::new(None, std::ptr::null_mut(), "gain", false);
+    let mut i = Instance::<Gain>::new(log, true, &fmi2::guid::guid::<Gain>(), None).unwrap();
+    i.setup_experiment(0.0, None).unwrap();
+    i.enter_initialization_mode().unwrap();
+    set(&mut i, R::u, f64::NAN);
+    let e = i.exit_initialization_mode().unwrap_err().to_string();
+    assert!(e.contains("'u'") && e.contains("NaN"), "{e}");
+    set(&mut i, R::u, 1.0);
+    i.exit_initialization_mode().unwrap();
+    assert_eq!(read(&mut i, R::y), 2.0);
+}
