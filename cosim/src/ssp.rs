@@ -68,6 +68,19 @@ fn type_name(kind: Kind) -> &'static str {
     }
 }
 
+/// `name` as a URI path segment (RFC 3986): unreserved characters as they are, every other
+/// byte percent-encoded.
+fn uri_segment(name: &str) -> String {
+    name.bytes()
+        .map(|b| match b {
+            b'A'..=b'Z' | b'a'..=b'z' | b'0'..=b'9' | b'-' | b'.' | b'_' | b'~' => {
+                (b as char).to_string()
+            }
+            _ => format!("%{b:02X}"),
+        })
+        .collect()
+}
+
 /// A value as the text of an `ssv` type element's `value` attribute, with its element.
 fn value_text(kind: Kind, v: &toml::Value) -> Option<(&'static str, String)> {
     Some(match (kind, v) {
@@ -165,7 +178,7 @@ pub fn write(
         let md = mds
             .get(&inst.fmu)
             .ok_or_else(|| io(format!("unknown fmu '{}'", inst.fmu)))?;
-        let source = format!("resources/{}.fmu", inst.fmu);
+        let source = format!("resources/{}.fmu", uri_segment(&inst.fmu));
         open(
             &mut w,
             "ssd:Component",
@@ -215,10 +228,19 @@ pub fn write(
             let v = md
                 .variable(name)
                 .ok_or_else(|| io(format!("'{}' has no variable '{name}'", inst.name)))?;
-            let value = toml::Value::Float(*value);
-            let text = value_text(v.kind, &value)
-                .or_else(|| value_text(v.kind, &toml::Value::Integer(value.as_float()? as i64)))
-                .ok_or_else(|| io(format!("{}.{name}: not a number", inst.name)))?;
+            let integral = value.fract() == 0.0 && value.abs() < 9e15;
+            let text = value_text(v.kind, &toml::Value::Float(*value))
+                .or_else(|| {
+                    integral
+                        .then(|| value_text(v.kind, &toml::Value::Integer(*value as i64)))
+                        .flatten()
+                })
+                .ok_or_else(|| {
+                    io(format!(
+                        "{}.{name} = {value}: not a value of its type {:?}",
+                        inst.name, v.kind
+                    ))
+                })?;
             bound.retain(|(n, ..)| n != name);
             bound.push((name, v.kind, text));
         }
@@ -343,6 +365,7 @@ pub fn write(
     for (key, path) in &scenario.fmus {
         let bytes =
             std::fs::read(path).map_err(|e| io(format!("cannot read {}: {e}", path.display())))?;
+        // The archive's own name of the file; `source` above is its URI reference.
         zip.start_file(format!("resources/{key}.fmu"), opts)
             .map_err(io)?;
         zip.write_all(&bytes).map_err(io)?;

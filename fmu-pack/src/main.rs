@@ -73,11 +73,18 @@ fn date_time(s: &str) -> Result<String, String> {
         && b[16] == b':'
         && digits(17..19)
         && b[19] == b'Z';
-    if shape {
+    let field = |r: std::ops::Range<usize>| s[r].parse::<u32>().unwrap_or(u32::MAX);
+    let in_range = shape
+        && (1..=12).contains(&field(5..7))
+        && (1..=31).contains(&field(8..10))
+        && field(11..13) <= 23
+        && field(14..16) <= 59
+        && field(17..19) <= 59;
+    if in_range {
         Ok(s.to_string())
     } else {
         Err(format!(
-            "--generation-date {s}: expected YYYY-MM-DDThh:mm:ssZ (UTC)"
+            "--generation-date {s}: expected a date and time YYYY-MM-DDThh:mm:ssZ (UTC)"
         ))
     }
 }
@@ -250,7 +257,15 @@ units and ranges of modelDescription.xml. Values set through fmi2SetReal / fmi2S
 afterwards win over the file.\n";
 
 fn main() -> ExitCode {
-    match parse(std::env::args().skip(1)).and_then(|a| pack(&a).map(|()| a)) {
+    let packed = parse(std::env::args().skip(1)).and_then(|a| match pack(&a) {
+        Ok(()) => Ok(a),
+        Err(e) => {
+            // No half-written archive is left behind.
+            let _ = fs::remove_file(a.output.with_extension("fmu.part"));
+            Err(e)
+        }
+    });
+    match packed {
         Ok(a) => {
             println!("wrote {}", a.output.display());
             ExitCode::SUCCESS
@@ -258,6 +273,25 @@ fn main() -> ExitCode {
         Err(e) => {
             eprintln!("fmu-pack: {e}");
             ExitCode::FAILURE
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::date_time;
+
+    #[test]
+    fn generation_dates_must_be_real_utc_dates_and_times() {
+        assert!(date_time("2026-12-15T14:39:44Z").is_ok());
+        for bad in [
+            "2026-13-45T99:99:99Z",
+            "2026-12-15T24:00:00Z",
+            "2026-12-15 14:39:44Z",
+            "2026-12-15T14:39:44+01:00",
+            "2026-00-15T14:39:44Z",
+        ] {
+            assert!(date_time(bad).is_err(), "{bad}");
         }
     }
 }
