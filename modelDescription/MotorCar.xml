@@ -356,7 +356,7 @@
     <ScalarVariable name="C22" valueReference="86" description="Kalker coefficient C22 at a/b = 1.27. [S]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.004095" max="4094.9999999999995" start="4.095"/>
     </ScalarVariable>
-    <ScalarVariable name="v_eps" valueReference="87" description="Creepage regularisation speed: creepage = slip / sqrt(V^2 + v_eps^2). [E]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="v_eps" valueReference="87" description="Creepage regularisation speed: creepage = slip / sqrt(V^2 + v_eps^2); the creep modes at rest scale with 1/v_eps, and a value whose modes need substeps below 1e-6 s (about 0.015 m/s with the sourced set) is refused. [E]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0.0005" max="500.0" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="kA_dry" valueReference="88" description="Polach k_A, dry rail. [M] Polach 2005 dry" causality="parameter" variability="fixed" initial="exact">

@@ -27,7 +27,12 @@ FIGURE = re.compile(r"([0-9.]+) x real time")
 
 
 def run(cmd, cwd, env=None):
-    return subprocess.run(cmd, cwd=cwd, env=env, check=True, capture_output=True, text=True).stdout
+    """stdout of `cmd`; a failure ends the script with one line naming the command."""
+    p = subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True)
+    if p.returncode != 0:
+        last = (p.stderr.strip().splitlines() or ["no message"])[-1]
+        sys.exit(f"bench-compare: '{' '.join(cmd[:3])} ...' failed in {cwd}: {last}")
+    return p.stdout
 
 
 def executables(tree, target_dir):

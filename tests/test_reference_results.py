@@ -1,7 +1,11 @@
 """The reference results beside each FMU (FMI cross-check layout: <model>_ref.csv, _ref.opt,
 _in.csv, written by scripts/reference_results.py) are what fmpy gets from the FMU as built,
-simulated from the .opt and the input file alone. A change of the models' numbers shows up
-here: rerun the script and say why in the commit."""
+simulated from the .opt and the input file alone.
+
+This is a regression and importer-contract check, not a physics test: the expected values
+are an earlier run of these FMUs, published so that other importers can compare with them.
+The physics is tested against independent computations elsewhere (fmu-*/tests). A change of
+the models' numbers shows up here: rerun the script and say why in the commit."""
 import csv
 import os
 

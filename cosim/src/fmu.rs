@@ -381,15 +381,24 @@ impl Fmu {
 /// `file://` URI of an absolute path, every byte outside RFC 3986's unreserved set and `/`
 /// percent-encoded.
 pub fn file_uri(path: &Path) -> String {
-    let mut uri = String::from("file://");
-    for &b in path.as_os_str().as_encoded_bytes() {
-        if b.is_ascii_alphanumeric() || b"-._~/".contains(&b) {
-            uri.push(b as char);
+    format!(
+        "file://{}",
+        percent_encode(path.as_os_str().as_encoded_bytes(), b"/")
+    )
+}
+
+/// `bytes` percent-encoded (RFC 3986): unreserved characters and those in `keep` as they
+/// are, every other byte as `%XX`.
+pub fn percent_encode(bytes: &[u8], keep: &[u8]) -> String {
+    let mut out = String::with_capacity(bytes.len());
+    for &b in bytes {
+        if b.is_ascii_alphanumeric() || b"-._~".contains(&b) || keep.contains(&b) {
+            out.push(b as char);
         } else {
-            uri.push_str(&format!("%{b:02X}"));
+            out.push_str(&format!("%{b:02X}"));
         }
     }
-    uri
+    out
 }
 
 impl Drop for Fmu {

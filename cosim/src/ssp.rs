@@ -68,19 +68,6 @@ fn type_name(kind: Kind) -> &'static str {
     }
 }
 
-/// `name` as a URI path segment (RFC 3986): unreserved characters as they are, every other
-/// byte percent-encoded.
-fn uri_segment(name: &str) -> String {
-    name.bytes()
-        .map(|b| match b {
-            b'A'..=b'Z' | b'a'..=b'z' | b'0'..=b'9' | b'-' | b'.' | b'_' | b'~' => {
-                (b as char).to_string()
-            }
-            _ => format!("%{b:02X}"),
-        })
-        .collect()
-}
-
 /// A value as the text of an `ssv` type element's `value` attribute, with its element.
 fn value_text(kind: Kind, v: &toml::Value) -> Option<(&'static str, String)> {
     Some(match (kind, v) {
@@ -178,7 +165,10 @@ pub fn write(
         let md = mds
             .get(&inst.fmu)
             .ok_or_else(|| io(format!("unknown fmu '{}'", inst.fmu)))?;
-        let source = format!("resources/{}.fmu", uri_segment(&inst.fmu));
+        let source = format!(
+            "resources/{}.fmu",
+            crate::fmu::percent_encode(inst.fmu.as_bytes(), b"")
+        );
         open(
             &mut w,
             "ssd:Component",

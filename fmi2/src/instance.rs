@@ -149,7 +149,7 @@ unsafe fn starts_with_tag(p: *const std::ffi::c_void, tag: u64) -> bool {
 fn check_reals<M: Model>(values: &Values, indices: &[usize]) -> Result<(), ModelError> {
     for &i in indices {
         let (v, x) = (&M::reals()[i], values.reals[i]);
-        let (lo, hi) = (v.min.unwrap_or(f64::MIN), v.max.unwrap_or(f64::MAX));
+        let (lo, hi) = v.bounds();
         if x.is_finite() && (lo..=hi).contains(&x) {
             continue;
         }
@@ -178,7 +178,7 @@ fn check_reals<M: Model>(values: &Values, indices: &[usize]) -> Result<(), Model
 /// The first integer parameter outside its declared `min`/`max`, as an error naming it.
 fn check_integers<M: Model>(values: &Values) -> Result<(), ModelError> {
     for (v, &n) in M::integers().iter().zip(&values.integers) {
-        let (lo, hi) = (v.min.unwrap_or(f64::MIN), v.max.unwrap_or(f64::MAX));
+        let (lo, hi) = v.bounds();
         if v.causality != crate::Causality::Parameter || (lo..=hi).contains(&f64::from(n)) {
             continue;
         }
@@ -551,6 +551,72 @@ impl<M: Model> Instance<M> {
             dst[vr as usize] = value(k);
         }
         Ok(())
+    }
+
+    /// `fmi2SetReal` of one value.
+    pub fn set_real(&mut self, vr: u32, x: f64) -> Result<(), CallError> {
+        self.set("fmi2SetReal", Kind::Real, &[vr], |_| x, |v| &mut v.reals)
+    }
+
+    /// `fmi2SetInteger` of one value.
+    pub fn set_integer(&mut self, vr: u32, x: i32) -> Result<(), CallError> {
+        self.set(
+            "fmi2SetInteger",
+            Kind::Integer,
+            &[vr],
+            |_| x,
+            |v| &mut v.integers,
+        )
+    }
+
+    /// `fmi2SetBoolean` of one value.
+    pub fn set_boolean(&mut self, vr: u32, x: bool) -> Result<(), CallError> {
+        self.set(
+            "fmi2SetBoolean",
+            Kind::Boolean,
+            &[vr],
+            |_| x,
+            |v| &mut v.booleans,
+        )
+    }
+
+    /// `fmi2GetReal` of the values `vrs`.
+    pub fn get_reals(&mut self, vrs: &[u32]) -> Result<Vec<f64>, CallError> {
+        let mut out = vec![0.0; vrs.len()];
+        self.get(
+            "fmi2GetReal",
+            Kind::Real,
+            vrs,
+            |k, x| out[k] = x,
+            |v| &v.reals,
+        )?;
+        Ok(out)
+    }
+
+    /// `fmi2GetInteger` of one value.
+    pub fn get_integer(&mut self, vr: u32) -> Result<i32, CallError> {
+        let mut out = 0;
+        self.get(
+            "fmi2GetInteger",
+            Kind::Integer,
+            &[vr],
+            |_, x| out = x,
+            |v| &v.integers,
+        )?;
+        Ok(out)
+    }
+
+    /// `fmi2GetBoolean` of one value.
+    pub fn get_boolean(&mut self, vr: u32) -> Result<bool, CallError> {
+        let mut out = false;
+        self.get(
+            "fmi2GetBoolean",
+            Kind::Boolean,
+            &[vr],
+            |_, x| out = x,
+            |v| &v.booleans,
+        )?;
+        Ok(out)
     }
 
     /// The first non-finite real among `indices` as an error naming it.

@@ -51,44 +51,19 @@ enum Bits {
 type Probe<M> = Instance<M>;
 
 fn read<M: Model>(i: &mut Probe<M>, kind: Kind, vr: u32) -> Result<Bits, String> {
-    const F: &str = "fmi2GetReal";
-    let mut out = Bits::Boolean(false);
     match kind {
-        Kind::Real => i.get(
-            F,
-            kind,
-            &[vr],
-            |_, x: f64| out = Bits::Real(x.to_bits()),
-            |v| &v.reals,
-        ),
-        Kind::Integer => i.get(
-            F,
-            kind,
-            &[vr],
-            |_, x| out = Bits::Integer(x),
-            |v| &v.integers,
-        ),
-        Kind::Boolean => i.get(
-            F,
-            kind,
-            &[vr],
-            |_, x| out = Bits::Boolean(x),
-            |v| &v.booleans,
-        ),
+        Kind::Real => i.get_reals(&[vr]).map(|x| Bits::Real(x[0].to_bits())),
+        Kind::Integer => i.get_integer(vr).map(Bits::Integer),
+        Kind::Boolean => i.get_boolean(vr).map(Bits::Boolean),
     }
-    .map(|()| out)
     .map_err(|e| e.to_string())
 }
 
-fn write<M: Model>(i: &mut Probe<M>, kind: Kind, vr: u32, x: Bits) -> Result<(), String> {
-    const F: &str = "fmi2SetReal";
-    match (kind, x) {
-        (Kind::Real, Bits::Real(b)) => {
-            i.set(F, kind, &[vr], |_| f64::from_bits(b), |v| &mut v.reals)
-        }
-        (Kind::Integer, Bits::Integer(n)) => i.set(F, kind, &[vr], |_| n, |v| &mut v.integers),
-        (Kind::Boolean, Bits::Boolean(b)) => i.set(F, kind, &[vr], |_| b, |v| &mut v.booleans),
-        _ => unreachable!("a value of another type"),
+fn write<M: Model>(i: &mut Probe<M>, x: Bits, vr: u32) -> Result<(), String> {
+    match x {
+        Bits::Real(b) => i.set_real(vr, f64::from_bits(b)),
+        Bits::Integer(n) => i.set_integer(vr, n),
+        Bits::Boolean(b) => i.set_boolean(vr, b),
     }
     .map_err(|e| e.to_string())
 }
@@ -99,7 +74,7 @@ fn probes(v: &Variable, x: Bits) -> Vec<Bits> {
         Bits::Real(b) => {
             let x = f64::from_bits(b);
             let scale = if x == 0.0 { 1e-3 } else { x.abs() };
-            let (lo, hi) = (v.min.unwrap_or(f64::MIN), v.max.unwrap_or(f64::MAX));
+            let (lo, hi) = v.bounds();
             [1e-3, -1e-3, 0.05, -0.05]
                 .iter()
                 .map(|r| x + r * scale)
@@ -108,7 +83,7 @@ fn probes(v: &Variable, x: Bits) -> Vec<Bits> {
                 .collect()
         }
         Bits::Integer(n) => {
-            let (lo, hi) = (v.min.unwrap_or(f64::MIN), v.max.unwrap_or(f64::MAX));
+            let (lo, hi) = v.bounds();
             [n.saturating_add(1), n.saturating_sub(1)]
                 .into_iter()
                 .filter(|m| *m != n && (lo..=hi).contains(&f64::from(*m)))
@@ -140,7 +115,7 @@ fn moved_by<M: Model>(
         let x = read(i, v.kind, vr)?;
         let mut moved = vec![false; unknowns.len()];
         for y in probes(v, x) {
-            write(i, v.kind, vr, y)?;
+            write(i, y, vr)?;
             match read_all(i) {
                 Ok(now) => now
                     .iter()
@@ -150,7 +125,7 @@ fn moved_by<M: Model>(
                 Err(_) => moved.iter_mut().for_each(|m| *m = true),
             }
         }
-        write(i, v.kind, vr, x)?;
+        write(i, x, vr)?;
         result.push(
             unknowns
                 .iter()
@@ -253,10 +228,10 @@ pub fn derive<M: Model>() -> Result<Structure, String> {
             let logger = Logger::new(None, std::ptr::null_mut(), "structure", false);
             let mut i = Instance::<M>::new(logger, true, &guid::<M>(), None)?;
             for (&m, &x) in modes.iter().zip(combination) {
-                write(&mut i, vars[m].1.kind, vars[m].0, x)?;
+                write(&mut i, x, vars[m].0)?;
             }
             for &(k, y) in generic_point.iter().filter(|_| generic) {
-                write(&mut i, vars[k].1.kind, vars[k].0, y)?;
+                write(&mut i, y, vars[k].0)?;
             }
             i.setup_experiment(de.start_time, None).map_err(e)?;
             i.enter_initialization_mode().map_err(e)?;

@@ -183,6 +183,11 @@ impl Variable {
         self
     }
 
+    /// The declared `min`/`max`, unbounded where none is declared.
+    pub fn bounds(&self) -> (f64, f64) {
+        (self.min.unwrap_or(f64::MIN), self.max.unwrap_or(f64::MAX))
+    }
+
     /// Makes a parameter tunable: it may be changed between steps.
     pub const fn tunable(mut self) -> Self {
         self.variability = Variability::Tunable;

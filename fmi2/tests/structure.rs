@@ -128,27 +128,11 @@ fn probing_finds_feedthrough_initial_dependencies_and_those_of_one_mode_only() {
 }
 
 fn read(i: &mut Instance<Gain>, r: R) -> f64 {
-    let mut x = f64::NAN;
-    i.get(
-        "fmi2GetReal",
-        Kind::Real,
-        &[r.vr()],
-        |_, v| x = v,
-        |v| &v.reals,
-    )
-    .unwrap();
-    x
+    i.get_reals(&[r.vr()]).unwrap()[0]
 }
 
 fn set(i: &mut Instance<Gain>, r: R, x: f64) {
-    i.set(
-        "fmi2SetReal",
-        Kind::Real,
-        &[r.vr()],
-        |_| x,
-        |v| &mut v.reals,
-    )
-    .unwrap();
+    i.set_real(r.vr(), x).unwrap();
 }
 
 #[test]

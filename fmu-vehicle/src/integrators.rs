@@ -51,6 +51,11 @@ pub struct Held {
     pub dissipated: f64,
 }
 
+/// The smallest substep the creep-step rule may need, s (the lower bound of `h_int`): a car
+/// whose creep modes at rest are stiffer is refused (`setup::build`), since a step must
+/// stay bounded in time.
+pub const MIN_CREEP_STEP: f64 = 1e-6;
+
 impl Vehicle {
     /// The largest RK4 step that resolves the fastest creep mode at `y`: a wheelset's spin
     /// (or its forward motion) relaxing on the creep forces of its two wheels, at the rate

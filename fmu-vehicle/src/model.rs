@@ -71,11 +71,6 @@ pub fn set_run(v: &mut Values, first: R, xs: impl IntoIterator<Item = f64>) {
     }
 }
 
-/// The smallest substep the creep-step rule takes, s: the bound of `h_int` (with a creep
-/// regularisation speed far below the sourced one the creep modes are then not resolved,
-/// and a divergence is reported as such).
-const MIN_CREEP_STEP: f64 = 1e-6;
-
 impl MotorCar {
     /// The ODE state (q, q̇, Maxwell forces, work integral).
     pub fn state(&self) -> &[f64] {
@@ -279,7 +274,9 @@ impl fmi2::Model for MotorCar {
             0
         };
         let remaining = h - n_multi as f64 * big;
-        let substep = |y: &[f64]| self.h.min(veh.creep_step(y).max(MIN_CREEP_STEP));
+        // At least MIN_CREEP_STEP: `setup::build` refuses a car whose creep step at rest (its
+        // smallest) is below it.
+        let substep = |y: &[f64]| self.h.min(veh.creep_step(y));
         let planned = (remaining / substep(&self.y)).ceil();
         if planned > fmi2::model::MAX_INTERNAL_STEPS {
             return Err(ModelError::Input {

@@ -10,6 +10,7 @@ use crate::dynamics::Vehicle;
 use crate::elements::{Attach, Bilinear, Element, Law, Slot};
 use crate::gear::{Gear, GearTable};
 use crate::hertz::hertz;
+use crate::integrators::MIN_CREEP_STEP;
 use crate::variables::{I, R};
 use fmi2::{ModelError, Values};
 
@@ -476,7 +477,7 @@ pub fn build(v: &Values) -> Result<Vehicle, ModelError> {
         })
         .copied()
         .collect();
-    Ok(Vehicle {
+    let vehicle = Vehicle {
         mass,
         fast_elements,
         inv_mass: mass.map(|m| 1.0 / m),
@@ -489,5 +490,18 @@ pub fn build(v: &Values) -> Result<Vehicle, ModelError> {
         resistance,
         total_mass: st.total_mass,
         spin_inertia: [v[R::J_w], v[R::J_g]],
-    })
+    };
+    // The creep modes are stiffest at rest (v̂ = v_eps): their step there bounds them all.
+    let at_rest = vehicle.creep_step(&[0.0; crate::dof::NY]);
+    if at_rest < MIN_CREEP_STEP {
+        return Err(ModelError::Parameter {
+            name: "v_eps",
+            value: fmi2::error::show(v[R::v_eps]),
+            expected: format!(
+                "a creep regularisation speed of at least {:.3e} m/s: with this one the creep modes at rest need substeps of {at_rest:.3e} s, below the {MIN_CREEP_STEP:e} s the car integrates at least",
+                v[R::v_eps] * MIN_CREEP_STEP / at_rest
+            ),
+        });
+    }
+    Ok(vehicle)
 }

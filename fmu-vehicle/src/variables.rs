@@ -118,7 +118,7 @@ fmi2::variable_table! { real: pub enum R, pub static REALS {
     nu_wr => V::parameter("nu_wr", 0.3, "1", "Poisson's ratio of wheel and rail. [S]").range(0.0, 1.0),
     C11 => positive(V::parameter("C11", 4.561, "1", "Kalker coefficient C11 at a/b = 1.27. [S]")),
     C22 => positive(V::parameter("C22", 4.095, "1", "Kalker coefficient C22 at a/b = 1.27. [S]")),
-    v_eps => positive(V::parameter("v_eps", 0.5, "m/s", "Creepage regularisation speed: creepage = slip / sqrt(V^2 + v_eps^2). [E]")),
+    v_eps => positive(V::parameter("v_eps", 0.5, "m/s", "Creepage regularisation speed: creepage = slip / sqrt(V^2 + v_eps^2); the creep modes at rest scale with 1/v_eps, and a value whose modes need substeps below 1e-6 s (about 0.015 m/s with the sourced set) is refused. [E]")),
     kA_dry => non_negative(V::parameter("kA_dry", 1.0, "1", "Polach k_A, dry rail. [M] Polach 2005 dry")),
     kS_dry => non_negative(V::parameter("kS_dry", 0.4, "1", "Polach k_S, dry rail. [M] Polach 2005 dry")),
     mu0_dry => positive(V::parameter("mu0_dry", 0.55, "1", "Polach maximum friction mu0, dry rail. [M] Polach 2005 dry")),

@@ -6,42 +6,34 @@
 mod common;
 
 use common::Car;
-use fmi2::Kind;
 use fmu_vehicle::variables::{I, R};
-
-fn outputs(car: &mut Car) -> Vec<f64> {
-    let vrs: Vec<u32> = (0..fmu_vehicle::variables::REALS.len() as u32).collect();
-    let mut out = vec![0.0; vrs.len()];
-    car.inst
-        .get(
-            "fmi2GetReal",
-            Kind::Real,
-            &vrs,
-            |k, x| out[k] = x,
-            |v| &v.reals,
-        )
-        .unwrap();
-    out
-}
 
 #[test]
 fn a_step_that_needs_too_many_substeps_is_refused_and_changes_nothing() {
-    // A creep regularisation speed far below the sourced one makes the creep step at rest
-    // the 1e-6 s floor: 10 s would take 1e7 substeps.
-    let mut car = Car::new(&[(R::v_eps, 5e-4)], &[]);
+    // A creep regularisation speed of 0.03 m/s makes the creep step at rest about 2e-6 s
+    // (it scales with v_eps: 3.4e-5 s at the sourced 0.5 m/s): 10 s would take 5e6
+    // substeps.
+    let mut car = Car::new(&[(R::v_eps, 0.03)], &[]);
     car.torque(2500.0);
-    let before = (car.state().to_vec(), outputs(&mut car), car.inst.time());
+    let before = (car.state().to_vec(), car.reals(), car.inst.time());
     let e = car.inst.do_step(0.0, 10.0).unwrap_err().to_string();
     assert!(
         e.contains("communicationStepSize") && e.contains("substeps"),
         "{e}"
     );
-    assert_eq!(
-        (car.state().to_vec(), outputs(&mut car), car.inst.time()),
-        before
-    );
+    assert_eq!((car.state().to_vec(), car.reals(), car.inst.time()), before);
     // A step the model can take goes on from the same state.
     car.inst.do_step(0.0, 1e-3).unwrap();
+}
+
+#[test]
+fn a_creep_regularisation_too_small_to_integrate_is_refused_naming_it() {
+    let mut car = Car::instantiated();
+    car.set(R::v_eps, 5e-4);
+    let e = car.inst.exit_initialization_mode().unwrap_err().to_string();
+    assert!(e.contains("'v_eps'") && e.contains("1e-6 s"), "{e}");
+    car.set(R::v_eps, 0.1);
+    car.inst.exit_initialization_mode().unwrap();
 }
 
 #[test]
@@ -99,7 +91,7 @@ fn outputs_between_steps_are_those_of_the_step_whatever_the_inputs_are_set_to() 
     assert!(stepped > 1e5, "{stepped}");
     // Set, then read; read, set, read: the same step's values either way.
     car.torque(-3000.0);
-    let after_set = outputs(&mut car);
+    let after_set = car.reals();
     assert_eq!(after_set[R::P_motors as usize], stepped);
     car.torque(1234.0);
     let only_outputs = |all: &[f64]| -> Vec<f64> {
@@ -110,21 +102,13 @@ fn outputs_between_steps_are_those_of_the_step_whatever_the_inputs_are_set_to() 
             .map(|(_, &x)| x)
             .collect()
     };
-    assert_eq!(only_outputs(&outputs(&mut car)), only_outputs(&after_set));
+    assert_eq!(only_outputs(&car.reals()), only_outputs(&after_set));
 }
 
 #[test]
 fn the_compliant_seat_asks_for_the_step_of_its_own_mode() {
     let mut car = Car::instantiated();
-    car.inst
-        .set(
-            "fmi2SetInteger",
-            Kind::Integer,
-            &[I::gear_seat.vr()],
-            |_| 0,
-            |v| &mut v.integers,
-        )
-        .unwrap();
+    car.inst.set_integer(I::gear_seat.vr(), 0).unwrap();
     let e = car.inst.exit_initialization_mode().unwrap_err().to_string();
     assert!(e.contains("'h_int'") && e.contains("gear_seat = 0"), "{e}");
     car.set(R::h_int, 5e-5);

@@ -2,8 +2,8 @@
 //! functions use (the ABI tests call the C functions themselves).
 #![allow(dead_code)]
 
+use fmi2::Logger;
 use fmi2::instance::Instance;
-use fmi2::{Kind, Logger};
 use fmu_motor::TractionMotor;
 use fmu_motor::machine::MachineParams;
 use fmu_motor::variables::{B, I, R};
@@ -32,26 +32,10 @@ impl Motor {
             m.set(r, x);
         }
         for &(i, x) in ints {
-            m.inst
-                .set(
-                    "fmi2SetInteger",
-                    Kind::Integer,
-                    &[i.vr()],
-                    |_| x,
-                    |v| &mut v.integers,
-                )
-                .unwrap();
+            m.inst.set_integer(i.vr(), x).unwrap();
         }
         for &(b, x) in bools {
-            m.inst
-                .set(
-                    "fmi2SetBoolean",
-                    Kind::Boolean,
-                    &[b.vr()],
-                    |_| x,
-                    |v| &mut v.booleans,
-                )
-                .unwrap();
+            m.inst.set_boolean(b.vr(), x).unwrap();
         }
         m.inst.exit_initialization_mode().expect("valid parameters");
         m
@@ -66,15 +50,7 @@ impl Motor {
     }
 
     pub fn set(&mut self, r: R, x: f64) {
-        self.inst
-            .set(
-                "fmi2SetReal",
-                Kind::Real,
-                &[r.vr()],
-                |_| x,
-                |v| &mut v.reals,
-            )
-            .unwrap();
+        self.inst.set_real(r.vr(), x).unwrap();
     }
     pub fn get(&self, r: R) -> f64 {
         self.inst.values()[r]

@@ -2,7 +2,7 @@
 #![allow(dead_code)]
 
 use fmi2::instance::Instance;
-use fmi2::{Kind, Logger, Values};
+use fmi2::{Logger, Values};
 use fmu_vehicle::MotorCar;
 use fmu_vehicle::variables::{I, R};
 
@@ -26,29 +26,13 @@ impl Car {
             c.set(r, x);
         }
         for &(i, x) in ints {
-            c.inst
-                .set(
-                    "fmi2SetInteger",
-                    Kind::Integer,
-                    &[i.vr()],
-                    |_| x,
-                    |v| &mut v.integers,
-                )
-                .unwrap();
+            c.inst.set_integer(i.vr(), x).unwrap();
         }
         c.inst.exit_initialization_mode().expect("valid parameters");
         c
     }
     pub fn set(&mut self, r: R, x: f64) {
-        self.inst
-            .set(
-                "fmi2SetReal",
-                Kind::Real,
-                &[r.vr()],
-                |_| x,
-                |v| &mut v.reals,
-            )
-            .unwrap();
+        self.inst.set_real(r.vr(), x).unwrap();
     }
     pub fn torque(&mut self, t: f64) {
         for r in [R::T_m1, R::T_m2, R::T_m3, R::T_m4] {
@@ -58,22 +42,17 @@ impl Car {
     pub fn get(&self, r: R) -> f64 {
         self.inst.values()[r]
     }
+    /// Every real, through the getter (the outputs computed on demand come out current).
+    pub fn reals(&mut self) -> Vec<f64> {
+        let vrs: Vec<u32> = (0..fmu_vehicle::variables::REALS.len() as u32).collect();
+        self.inst.get_reals(&vrs).unwrap()
+    }
     /// One communication step, then a getter call for all reals so that the outputs
     /// computed on demand are current for `get`.
     pub fn step(&mut self) {
         let t = self.inst.time();
         self.inst.do_step(t, self.h).expect("step");
-        let vrs: Vec<u32> = (0..fmu_vehicle::variables::REALS.len() as u32).collect();
-        let mut out = vec![0.0; vrs.len()];
-        self.inst
-            .get(
-                "fmi2GetReal",
-                Kind::Real,
-                &vrs,
-                |k, x| out[k] = x,
-                |v| &v.reals,
-            )
-            .unwrap();
+        self.reals();
     }
     pub fn run(&mut self, duration: f64, mut f: impl FnMut(&Car)) {
         let n = (duration / self.h).round() as usize;
