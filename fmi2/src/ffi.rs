@@ -1,140 +1,80 @@
-//! The C boundary: every FMI function as a generic `unsafe fn` over the model type. Each one
-//! catches panics, checks its pointers, checks the call sequence and then calls the safe
-//! [`Instance`] API; errors are logged with the function name and returned as `fmi2Error`.
-//! [`crate::export_fmu!`] turns these into the 34 unprefixed `extern "C"` symbols.
+//! The C boundary: every FMI 2.0 function as a generic `unsafe fn` over the model type. Each
+//! one catches panics, checks its pointers, checks the call sequence ([`crate::calls`]) and
+//! then calls the engine ([`fmi_core::instance::Instance`]); errors are logged with the
+//! function name and returned as `fmi2Error`. [`crate::export_fmu!`] turns these into the 34
+//! unprefixed `extern "C"` symbols.
 
-use crate::error::CallError;
-use crate::instance::{Instance, Snapshot};
-use crate::logger::Logger;
-use crate::model::Model;
+use crate::calls::Call;
 use crate::types::*;
-use crate::variables::Kind;
-use std::ffi::{CStr, c_char, c_int};
-use std::panic::{AssertUnwindSafe, catch_unwind};
+use fmi_core::boundary::{self, Calls, guarded, slice, slice_mut, string};
+use fmi_core::error::CallError;
+use fmi_core::instance::{Instance, Snapshot, Version};
+use fmi_core::logger::{Logger, Sink, Status};
+use fmi_core::model::Model;
+use fmi_core::variables::Kind;
+use std::ffi::{CString, c_char, c_int};
 use std::path::PathBuf;
 
-thread_local! {
-    /// Set while this thread runs inside one of our FMI functions.
-    static INSIDE: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+/// FMI 2.0 as the engine sees it: its handle tags and its GUID.
+pub struct Fmi2;
+
+impl Version for Fmi2 {
+    const INSTANCE_SALT: u64 = u64::from_le_bytes(*b"FMI2INST");
+    const SNAPSHOT_SALT: u64 = u64::from_le_bytes(*b"FMI2SNAP");
+    fn token<M: Model>() -> String {
+        fmi_core::guid::guid::<M>()
+    }
 }
 
-/// Runs `f` under `catch_unwind` with the panic hook silenced for it: a caught panic is
-/// reported through the importer's logger only, never on the importer's stderr. The hook
-/// is installed once per process and hands every other panic to the hook it replaced.
-fn guarded<R>(f: impl FnOnce() -> R) -> std::thread::Result<R> {
-    static HOOK: std::sync::Once = std::sync::Once::new();
-    HOOK.call_once(|| {
-        let previous = std::panic::take_hook();
-        std::panic::set_hook(Box::new(move |info| {
-            if !INSIDE.with(|i| i.get()) {
-                previous(info)
-            }
-        }));
-    });
-    let outer = INSIDE.with(|i| i.replace(true));
-    let r = catch_unwind(AssertUnwindSafe(f));
-    INSIDE.with(|i| i.set(outer));
-    r
-}
+/// An FMI 2.0 instance of model `M`.
+pub type Inst<M> = Instance<M, Fmi2>;
+type Snap<M> = Snapshot<M, Fmi2>;
 
-fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
-    p.downcast_ref::<&str>()
-        .map(|s| s.to_string())
-        .or_else(|| p.downcast_ref::<String>().cloned())
-        .unwrap_or_else(|| "unknown panic".into())
-}
-
-/// Runs `f` on the instance behind `c`: null and magic checks, panic guard, logging of
-/// errors, worst status returned.
+/// Runs `f` on the instance behind `c` for `call` (see [`boundary::with_instance`]).
 unsafe fn with_instance<M: Model>(
     c: fmi2Component,
-    function: &'static str,
-    f: impl FnOnce(&mut Instance<M>) -> Result<fmi2Status, CallError>,
+    call: Call,
+    f: impl FnOnce(&mut Inst<M>) -> Result<(), CallError>,
 ) -> fmi2Status {
-    if c.is_null() {
-        return fmi2Error;
-    }
     // SAFETY: any component handed to an FMU points at readable memory (ours, or another
-    // FMU's); only the tag at its start is read until it proves to be ours. A component of
-    // another model in the same process is refused (there is no logger of ours to name it).
-    if !unsafe { Instance::<M>::is_ours(c) } {
-        return fmi2Error;
-    }
-    // SAFETY: our tag: the component was returned by our fmi2Instantiate and is not freed.
-    let inst = unsafe { &mut *(c as *mut Instance<M>) };
-    match guarded(|| f(&mut *inst)) {
-        Ok(Ok(status)) => status,
-        Ok(Err(e)) => {
-            inst.on_error(&e);
-            inst.logger.error(&e.to_string());
-            fmi2Error
-        }
-        Err(p) => {
-            inst.state = crate::instance::State::Error;
-            inst.logger.error(&format!(
-                "{function}: internal error (panic): {}",
-                panic_text(&*p)
-            ));
-            fmi2Error
-        }
-    }
-}
-
-/// A slice from an importer's pointer and count; null is allowed only for count 0.
-unsafe fn slice<'a, T>(
-    p: *const T,
-    n: usize,
-    function: &'static str,
-    argument: &'static str,
-) -> Result<&'a [T], CallError> {
-    if n == 0 {
-        Ok(&[])
-    } else if p.is_null() {
-        Err(CallError::Null { function, argument })
-    } else if n > MAX_COUNT {
-        Err(too_many(function, n))
+    // FMU's); the engine reads only its tag until it proves to be ours.
+    if unsafe { boundary::with_instance::<M, Fmi2, Call>(c, call, f) } {
+        fmi2OK
     } else {
-        // SAFETY: the importer guarantees `n` valid elements behind a non-null pointer.
-        Ok(unsafe { std::slice::from_raw_parts(p, n) })
+        fmi2Error
     }
 }
 
-/// The largest count (`nvr`, `nCategories`, a state's size) a call may pass: far beyond any
-/// real call, far below what would exhaust memory or the address space.
-const MAX_COUNT: usize = 1 << 24;
-
-fn too_many(function: &'static str, n: usize) -> CallError {
-    CallError::Invalid {
-        function,
-        message: format!("a count of {n} is beyond any use (at most {MAX_COUNT})"),
-    }
-}
-
-unsafe fn slice_mut<'a, T>(
-    p: *mut T,
-    n: usize,
-    function: &'static str,
-    argument: &'static str,
-) -> Result<&'a mut [T], CallError> {
-    if n == 0 {
-        Ok(&mut [])
-    } else if p.is_null() {
-        Err(CallError::Null { function, argument })
-    } else if n > MAX_COUNT {
-        Err(too_many(function, n))
-    } else {
-        // SAFETY: as in `slice`, and the importer does not alias the output buffer.
-        Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
-    }
-}
-
-unsafe fn string(p: fmi2String) -> Option<String> {
-    if p.is_null() {
-        None
-    } else {
-        // SAFETY: a non-null fmi2String is a NUL-terminated C string.
-        Some(unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
-    }
+/// The importer's `fmi2CallbackLogger` as the engine's sink: `%` escaped (the callback is
+/// printf-like, as FMPy treats it) and NULs dropped.
+fn sink(
+    callback: Option<fmi2CallbackLogger>,
+    environment: fmi2ComponentEnvironment,
+    name: &str,
+) -> Option<Sink> {
+    struct Env(fmi2ComponentEnvironment);
+    // SAFETY: the environment pointer is only handed back to the importer's own callback,
+    // which the standard requires to be callable from any thread the instance is driven from.
+    unsafe impl Send for Env {}
+    let env = Env(environment);
+    let name = CString::new(name.replace('\0', "")).unwrap_or_default();
+    let cb = callback?;
+    Some(Box::new(
+        move |status: Status, category: &str, message: &str| {
+            let msg =
+                CString::new(message.replace('%', "%%").replace('\0', "")).unwrap_or_default();
+            let cat = CString::new(category).unwrap_or_default();
+            let status = match status {
+                Status::Ok => fmi2OK,
+                Status::Warning => fmi2Warning,
+                Status::Error => fmi2Error,
+            };
+            let env = &env;
+            // SAFETY: all strings are valid NUL-terminated C strings that outlive the call; the
+            // message has no format directives left, so no variadic arguments are read.
+            unsafe { cb(env.0, name.as_ptr(), status, cat.as_ptr(), msg.as_ptr()) };
+        },
+    ))
 }
 
 /// `fmuResourceLocation` to a path on this platform (see [`resource_path`]).
@@ -276,7 +216,10 @@ pub unsafe fn instantiate<M: Model>(
         let cb = unsafe { *functions };
         // SAFETY: strings from the importer are NUL-terminated or null.
         let name = unsafe { string(instance_name) }.unwrap_or_default();
-        let logger = Logger::new(cb.logger, cb.componentEnvironment, &name, logging_on != 0);
+        let logger = Logger::new(
+            sink(cb.logger, cb.componentEnvironment, &name),
+            logging_on != 0,
+        );
         if name.is_empty() {
             logger.error("fmi2Instantiate: instanceName must be a non-empty string");
             return std::ptr::null_mut();
@@ -299,7 +242,17 @@ pub unsafe fn instantiate<M: Model>(
             },
         };
         let resource_text = format!("{resources:?}");
-        match Instance::<M>::new(logger, fmu_type == fmi2CoSimulation, &guid, resources) {
+        const C: Call = Call::Instantiate;
+        const F: &str = C.name();
+        let created = if fmu_type == fmi2CoSimulation {
+            Inst::<M>::new(F, logger, "GUID", &guid, resources)
+        } else {
+            Err(format!(
+                "{F}: {} supports Co-Simulation only (fmuType must be fmi2CoSimulation)",
+                M::INFO.model_identifier
+            ))
+        };
+        match created {
             Ok(inst) => {
                 inst.logger.call(|| {
                     format!("fmi2Instantiate(instanceName=\"{name}\", resources={resource_text})")
@@ -307,7 +260,7 @@ pub unsafe fn instantiate<M: Model>(
                 Box::into_raw(Box::new(inst)) as fmi2Component
             }
             Err(msg) => {
-                let logger = Logger::new(cb.logger, cb.componentEnvironment, &name, true);
+                let logger = Logger::new(sink(cb.logger, cb.componentEnvironment, &name), true);
                 logger.error(&msg);
                 std::ptr::null_mut()
             }
@@ -324,20 +277,19 @@ pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
     }
     let _ = guarded(|| {
         // SAFETY: see `with_instance`: only the tag is read until it proves to be ours.
-        if !unsafe { Instance::<M>::is_ours(c) } {
+        if !unsafe { Inst::<M>::is_ours(c) } {
             return;
         }
         // SAFETY: our tag, see `with_instance`.
-        let inst = unsafe { &mut *(c as *mut Instance<M>) };
-        if inst.enter("fmi2FreeInstance").is_err() {
-            inst.logger
-                .error("fmi2FreeInstance: not allowed in this state");
+        let inst = unsafe { &mut *(c as *mut Inst<M>) };
+        if let Err(e) = Call::FreeInstance.check(inst.state) {
+            inst.logger.error(&e.to_string());
             return;
         }
         inst.logger.call(|| "fmi2FreeInstance()".into());
         inst.retire();
         // SAFETY: the box was created by `instantiate`.
-        drop(unsafe { Box::from_raw(c as *mut Instance<M>) });
+        drop(unsafe { Box::from_raw(c as *mut Inst<M>) });
     });
 }
 
@@ -349,11 +301,11 @@ pub unsafe fn set_debug_logging<M: Model>(
     n: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
-    const F: &str = "fmi2SetDebugLogging";
+    const C: Call = Call::SetDebugLogging;
+    const F: &str = C.name();
     // SAFETY: contract of the caller.
     unsafe {
-        with_instance::<M>(c, F, |inst| {
-            inst.enter(F)?;
+        with_instance::<M>(c, C, |inst| {
             let cats = slice(categories, n, F, "categories")?;
             let mut names = Vec::with_capacity(n);
             for &p in cats {
@@ -368,7 +320,7 @@ pub unsafe fn set_debug_logging<M: Model>(
                     function: F,
                     message,
                 })?;
-            Ok(fmi2OK)
+            Ok(())
         })
     }
 }
@@ -385,52 +337,55 @@ pub unsafe fn setup_experiment<M: Model>(
 ) -> fmi2Status {
     // SAFETY: contract of the caller.
     unsafe {
-        with_instance::<M>(c, "fmi2SetupExperiment", |inst| {
+        with_instance::<M>(c, Call::SetupExperiment, |inst| {
             inst.logger.call(|| format!("fmi2SetupExperiment(startTime={start_time}, stopTimeDefined={stop_time_defined}, stopTime={stop_time})"));
-            inst.setup_experiment(start_time, (stop_time_defined != 0).then_some(stop_time))?;
-            Ok(fmi2OK)
+            inst.setup_experiment(
+                Call::SetupExperiment.name(),
+                start_time,
+                (stop_time_defined != 0).then_some(stop_time),
+            )?;
+            Ok(())
         })
     }
 }
 
 macro_rules! simple {
-    ($(#[$m:meta])* $fn:ident, $name:literal, $method:ident) => {
+    ($(#[$m:meta])* $fn:ident, $call:ident, |$inst:ident| $body:expr) => {
         $(#[$m])*
         /// # Safety
         /// FMI 2.0 contract.
         pub unsafe fn $fn<M: Model>(c: fmi2Component) -> fmi2Status {
             // SAFETY: contract of the caller.
             unsafe {
-                with_instance::<M>(c, $name, |inst| {
-                    inst.logger.call(|| concat!($name, "()").into());
-                    inst.$method()?;
-                    Ok(fmi2OK)
+                with_instance::<M>(c, Call::$call, |$inst| {
+                    $inst.logger.call(|| format!("{}()", Call::$call.name()));
+                    $body
                 })
             }
         }
     };
 }
 
-simple!(
-    enter_initialization_mode,
-    "fmi2EnterInitializationMode",
-    enter_initialization_mode
-);
-simple!(
-    exit_initialization_mode,
-    "fmi2ExitInitializationMode",
-    exit_initialization_mode
-);
-simple!(terminate, "fmi2Terminate", terminate);
-simple!(reset, "fmi2Reset", reset);
+simple!(enter_initialization_mode, EnterInitializationMode, |inst| {
+    inst.enter_initialization_mode();
+    Ok(())
+});
+simple!(exit_initialization_mode, ExitInitializationMode, |inst| {
+    inst.exit_initialization_mode(Call::ExitInitializationMode.name())
+});
+simple!(terminate, Terminate, |inst| {
+    inst.terminate();
+    Ok(())
+});
+simple!(reset, Reset, |inst| inst.reset(Call::Reset.name()));
 
-fn real_col(v: &crate::Values) -> &[f64] {
+fn real_col(v: &fmi_core::Values) -> &[f64] {
     &v.reals
 }
-fn int_col(v: &crate::Values) -> &[i32] {
+fn int_col(v: &fmi_core::Values) -> &[i32] {
     &v.integers
 }
-fn bool_col(v: &crate::Values) -> &[bool] {
+fn bool_col(v: &fmi_core::Values) -> &[bool] {
     &v.booleans
 }
 
@@ -442,14 +397,15 @@ pub unsafe fn get_real<M: Model>(
     n: usize,
     out: *mut f64,
 ) -> fmi2Status {
-    const F: &str = "fmi2GetReal";
+    const C: Call = Call::GetReal;
+    const F: &str = C.name();
     // SAFETY: contract of the caller.
     unsafe {
-        with_instance::<M>(c, F, |inst| {
+        with_instance::<M>(c, C, |inst| {
             let vrs = slice(vr, n, F, "vr")?;
             let out = slice_mut(out, n, F, "value")?;
             inst.get(F, Kind::Real, vrs, |k, x| out[k] = x, real_col)?;
-            Ok(fmi2OK)
+            Ok(())
         })
     }
 }
@@ -462,14 +418,15 @@ pub unsafe fn get_integer<M: Model>(
     n: usize,
     out: *mut c_int,
 ) -> fmi2Status {
-    const F: &str = "fmi2GetInteger";
+    const C: Call = Call::GetInteger;
+    const F: &str = C.name();
     // SAFETY: contract of the caller.
     unsafe {
-        with_instance::<M>(c, F, |inst| {
+        with_instance::<M>(c, C, |inst| {
             let vrs = slice(vr, n, F, "vr")?;
             let out = slice_mut(out, n, F, "value")?;
             inst.get(F, Kind::Integer, vrs, |k, x| out[k] = x, int_col)?;
-            Ok(fmi2OK)
+            Ok(())
         })
     }
 }
@@ -482,10 +439,11 @@ pub unsafe fn get_boolean<M: Model>(
     n: usize,
     out: *mut c_int,
 ) -> fmi2Status {
-    const F: &str = "fmi2GetBoolean";
+    const C: Call = Call::GetBoolean;
+    const F: &str = C.name();
     // SAFETY: contract of the caller.
     unsafe {
-        with_instance::<M>(c, F, |inst| {
+        with_instance::<M>(c, C, |inst| {
             let vrs = slice(vr, n, F, "vr")?;
             let out = slice_mut(out, n, F, "value")?;
             inst.get(
@@ -495,7 +453,7 @@ pub unsafe fn get_boolean<M: Model>(
                 |k, b| out[k] = c_int::from(b),
                 bool_col,
             )?;
-            Ok(fmi2OK)
+            Ok(())
         })
     }
 }
@@ -508,14 +466,15 @@ pub unsafe fn set_real<M: Model>(
     n: usize,
     val: *const f64,
 ) -> fmi2Status {
-    const F: &str = "fmi2SetReal";
+    const C: Call = Call::SetReal;
+    const F: &str = C.name();
     // SAFETY: contract of the caller.
     unsafe {
-        with_instance::<M>(c, F, |inst| {
+        with_instance::<M>(c, C, |inst| {
             let vrs = slice(vr, n, F, "vr")?;
             let vals = slice(val, n, F, "value")?;
             inst.set(F, Kind::Real, vrs, |k| vals[k], |v| &mut v.reals)?;
-            Ok(fmi2OK)
+            Ok(())
         })
     }
 }
@@ -528,14 +487,15 @@ pub unsafe fn set_integer<M: Model>(
     n: usize,
     val: *const c_int,
 ) -> fmi2Status {
-    const F: &str = "fmi2SetInteger";
+    const C: Call = Call::SetInteger;
+    const F: &str = C.name();
     // SAFETY: contract of the caller.
     unsafe {
-        with_instance::<M>(c, F, |inst| {
+        with_instance::<M>(c, C, |inst| {
             let vrs = slice(vr, n, F, "vr")?;
             let vals = slice(val, n, F, "value")?;
             inst.set(F, Kind::Integer, vrs, |k| vals[k], |v| &mut v.integers)?;
-            Ok(fmi2OK)
+            Ok(())
         })
     }
 }
@@ -548,14 +508,15 @@ pub unsafe fn set_boolean<M: Model>(
     n: usize,
     val: *const c_int,
 ) -> fmi2Status {
-    const F: &str = "fmi2SetBoolean";
+    const C: Call = Call::SetBoolean;
+    const F: &str = C.name();
     // SAFETY: contract of the caller.
     unsafe {
-        with_instance::<M>(c, F, |inst| {
+        with_instance::<M>(c, C, |inst| {
             let vrs = slice(vr, n, F, "vr")?;
             let vals = slice(val, n, F, "value")?;
             inst.set(F, Kind::Boolean, vrs, |k| vals[k] != 0, |v| &mut v.booleans)?;
-            Ok(fmi2OK)
+            Ok(())
         })
     }
 }
@@ -569,9 +530,9 @@ pub unsafe fn get_string<M: Model>(
     n: usize,
     _out: *mut fmi2String,
 ) -> fmi2Status {
-    const F: &str = "fmi2GetString";
+    const C: Call = Call::GetString;
     // SAFETY: contract of the caller.
-    unsafe { strings::<M>(c, F, vr, n) }
+    unsafe { strings::<M>(c, C, vr, n) }
 }
 
 /// # Safety
@@ -582,29 +543,22 @@ pub unsafe fn set_string<M: Model>(
     n: usize,
     _val: *const fmi2String,
 ) -> fmi2Status {
-    const F: &str = "fmi2SetString";
+    const C: Call = Call::SetString;
     // SAFETY: contract of the caller.
-    unsafe { strings::<M>(c, F, vr, n) }
+    unsafe { strings::<M>(c, C, vr, n) }
 }
 
-unsafe fn strings<M: Model>(
-    c: fmi2Component,
-    function: &'static str,
-    vr: *const u32,
-    n: usize,
-) -> fmi2Status {
+unsafe fn strings<M: Model>(c: fmi2Component, call: Call, vr: *const u32, n: usize) -> fmi2Status {
+    let function = call.name();
     // SAFETY: contract of the caller.
     unsafe {
-        with_instance::<M>(c, function, |inst| {
-            inst.enter(function)?;
-            match slice(vr, n, function, "vr")?.first() {
-                None => Ok(fmi2OK),
-                Some(&vr) => Err(CallError::UnknownVr {
-                    function,
-                    kind: "String",
-                    vr,
-                }),
-            }
+        with_instance::<M>(c, call, |_| match slice(vr, n, function, "vr")?.first() {
+            None => Ok(()),
+            Some(&vr) => Err(CallError::UnknownVr {
+                function,
+                kind: "String",
+                vr,
+            }),
         })
     }
 }
@@ -612,11 +566,11 @@ unsafe fn strings<M: Model>(
 /// # Safety
 /// FMI 2.0 contract.
 pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    const F: &str = "fmi2GetFMUstate";
+    const C: Call = Call::GetFMUstate;
+    const F: &str = C.name();
     // SAFETY: contract of the caller.
     unsafe {
-        with_instance::<M>(c, F, |inst| {
-            inst.enter(F)?;
+        with_instance::<M>(c, C, |inst| {
             if state.is_null() {
                 return Err(CallError::Null {
                     function: F,
@@ -625,7 +579,7 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate
             }
             let snap = inst.snapshot();
             store_snapshot(state, snap);
-            Ok(fmi2OK)
+            Ok(())
         })
     }
 }
@@ -635,11 +589,11 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate
 ///
 /// # Safety
 /// `state` is non-null; `*state` is null or an FMU state of some FMU.
-unsafe fn store_snapshot<M: Model>(state: *mut fmi2FMUstate, snap: Snapshot<M>) {
+unsafe fn store_snapshot<M: Model>(state: *mut fmi2FMUstate, snap: Snap<M>) {
     // SAFETY: contract of the caller; only the tag is read until it proves to be ours.
     unsafe {
-        if Snapshot::<M>::is_ours(*state) {
-            *(*state as *mut Snapshot<M>) = snap;
+        if Snap::<M>::is_ours(*state) {
+            *(*state as *mut Snap<M>) = snap;
         } else {
             *state = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
         }
@@ -649,7 +603,7 @@ unsafe fn store_snapshot<M: Model>(state: *mut fmi2FMUstate, snap: Snapshot<M>) 
 unsafe fn snapshot_ref<'a, M: Model>(
     function: &'static str,
     state: fmi2FMUstate,
-) -> Result<&'a Snapshot<M>, CallError> {
+) -> Result<&'a Snap<M>, CallError> {
     if state.is_null() {
         return Err(CallError::Null {
             function,
@@ -658,8 +612,8 @@ unsafe fn snapshot_ref<'a, M: Model>(
     }
     // SAFETY: an FMU state of any FMU points at readable memory; only the tag is read until
     // it proves to be ours, then it was created by our fmi2GetFMUstate / DeSerializeFMUstate.
-    if unsafe { Snapshot::<M>::is_ours(state) } {
-        Ok(unsafe { &*(state as *const Snapshot<M>) })
+    if unsafe { Snap::<M>::is_ours(state) } {
+        Ok(unsafe { &*(state as *const Snap<M>) })
     } else {
         Err(CallError::Invalid {
             function,
@@ -674,14 +628,14 @@ unsafe fn snapshot_ref<'a, M: Model>(
 /// # Safety
 /// FMI 2.0 contract.
 pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
-    const F: &str = "fmi2SetFMUstate";
+    const C: Call = Call::SetFMUstate;
+    const F: &str = C.name();
     // SAFETY: contract of the caller.
     unsafe {
-        with_instance::<M>(c, F, |inst| {
-            inst.enter(F)?;
+        with_instance::<M>(c, C, |inst| {
             let s = snapshot_ref::<M>(F, state)?;
             inst.restore(s);
-            Ok(fmi2OK)
+            Ok(())
         })
     }
 }
@@ -689,20 +643,20 @@ pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> 
 /// # Safety
 /// FMI 2.0 contract.
 pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    const F: &str = "fmi2FreeFMUstate";
+    const C: Call = Call::FreeFMUstate;
+    const F: &str = C.name();
     // SAFETY: contract of the caller.
     unsafe {
-        with_instance::<M>(c, F, |inst| {
-            inst.enter(F)?;
+        with_instance::<M>(c, C, |_| {
             if state.is_null() || (*state).is_null() {
-                return Ok(fmi2OK);
+                return Ok(());
             }
             snapshot_ref::<M>(F, *state)?;
-            let mut snap = Box::from_raw(*state as *mut Snapshot<M>);
+            let mut snap = Box::from_raw(*state as *mut Snap<M>);
             snap.retire();
             drop(snap);
             *state = std::ptr::null_mut();
-            Ok(fmi2OK)
+            Ok(())
         })
     }
 }
@@ -714,11 +668,11 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
     state: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    const F: &str = "fmi2SerializedFMUstateSize";
+    const C: Call = Call::SerializedFMUstateSize;
+    const F: &str = C.name();
     // SAFETY: contract of the caller.
     unsafe {
-        with_instance::<M>(c, F, |inst| {
-            inst.enter(F)?;
+        with_instance::<M>(c, C, |_| {
             let s = snapshot_ref::<M>(F, state)?;
             if size.is_null() {
                 return Err(CallError::Null {
@@ -726,8 +680,8 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
                     argument: "size",
                 });
             }
-            *size = Instance::<M>::serialize(s).len();
-            Ok(fmi2OK)
+            *size = Inst::<M>::serialize(s).len();
+            Ok(())
         })
     }
 }
@@ -740,13 +694,13 @@ pub unsafe fn serialize_fmu_state<M: Model>(
     bytes: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    const F: &str = "fmi2SerializeFMUstate";
+    const C: Call = Call::SerializeFMUstate;
+    const F: &str = C.name();
     // SAFETY: contract of the caller.
     unsafe {
-        with_instance::<M>(c, F, |inst| {
-            inst.enter(F)?;
+        with_instance::<M>(c, C, |_| {
             let s = snapshot_ref::<M>(F, state)?;
-            let data = Instance::<M>::serialize(s);
+            let data = Inst::<M>::serialize(s);
             if size < data.len() {
                 return Err(CallError::Invalid {
                     function: F,
@@ -758,7 +712,7 @@ pub unsafe fn serialize_fmu_state<M: Model>(
             }
             let out = slice_mut(bytes as *mut u8, data.len(), F, "serializedState")?;
             out.copy_from_slice(&data);
-            Ok(fmi2OK)
+            Ok(())
         })
     }
 }
@@ -771,11 +725,11 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
     size: usize,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    const F: &str = "fmi2DeSerializeFMUstate";
+    const C: Call = Call::DeSerializeFMUstate;
+    const F: &str = C.name();
     // SAFETY: contract of the caller.
     unsafe {
-        with_instance::<M>(c, F, |inst| {
-            inst.enter(F)?;
+        with_instance::<M>(c, C, |_| {
             if state.is_null() {
                 return Err(CallError::Null {
                     function: F,
@@ -783,28 +737,26 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
                 });
             }
             let data = slice(bytes as *const u8, size, F, "serializedState")?;
-            let snap = Instance::<M>::deserialize(data).map_err(|e| CallError::Invalid {
+            let snap = Inst::<M>::deserialize(data).map_err(|e| CallError::Invalid {
                 function: F,
                 message: e.to_string(),
             })?;
             store_snapshot(state, snap);
-            Ok(fmi2OK)
+            Ok(())
         })
     }
 }
 
 /// Functions this exporter does not provide (the model description says so): they check
 /// the instance and call sequence, then return `fmi2Error` with the reason.
-unsafe fn unsupported<M: Model>(
-    c: fmi2Component,
-    function: &'static str,
-    message: &'static str,
-) -> fmi2Status {
+unsafe fn unsupported<M: Model>(c: fmi2Component, call: Call, message: &'static str) -> fmi2Status {
     // SAFETY: contract of the caller.
     unsafe {
-        with_instance::<M>(c, function, |inst| {
-            inst.enter(function)?;
-            Err(CallError::Unsupported { function, message })
+        with_instance::<M>(c, call, |_| {
+            Err(CallError::Unsupported {
+                function: call.name(),
+                message,
+            })
         })
     }
 }
@@ -824,7 +776,7 @@ pub unsafe fn get_directional_derivative<M: Model>(
     unsafe {
         unsupported::<M>(
             c,
-            "fmi2GetDirectionalDerivative",
+            Call::GetDirectionalDerivative,
             "not provided (providesDirectionalDerivative=\"false\")",
         )
     }
@@ -843,7 +795,7 @@ pub unsafe fn set_real_input_derivatives<M: Model>(
     unsafe {
         unsupported::<M>(
             c,
-            "fmi2SetRealInputDerivatives",
+            Call::SetRealInputDerivatives,
             "inputs are not interpolated (canInterpolateInputs=\"false\")",
         )
     }
@@ -862,7 +814,7 @@ pub unsafe fn get_real_output_derivatives<M: Model>(
     unsafe {
         unsupported::<M>(
             c,
-            "fmi2GetRealOutputDerivatives",
+            Call::GetRealOutputDerivatives,
             "output derivatives are not provided (maxOutputDerivativeOrder=\"0\")",
         )
     }
@@ -878,12 +830,12 @@ pub unsafe fn do_step<M: Model>(
 ) -> fmi2Status {
     // SAFETY: contract of the caller.
     unsafe {
-        with_instance::<M>(c, "fmi2DoStep", |inst| {
+        with_instance::<M>(c, Call::DoStep, |inst| {
             inst.logger.call(|| {
                 format!("fmi2DoStep(currentCommunicationPoint={t}, communicationStepSize={h})")
             });
-            inst.do_step(t, h)?;
-            Ok(fmi2OK)
+            inst.do_step(Call::DoStep.name(), t, h)?;
+            Ok(())
         })
     }
 }
@@ -895,7 +847,7 @@ pub unsafe fn cancel_step<M: Model>(c: fmi2Component) -> fmi2Status {
     unsafe {
         unsupported::<M>(
             c,
-            "fmi2CancelStep",
+            Call::CancelStep,
             "no asynchronous step is ever in progress",
         )
     }
@@ -912,7 +864,7 @@ pub unsafe fn get_status<M: Model>(
     unsafe {
         unsupported::<M>(
             c,
-            "fmi2GetStatus",
+            Call::GetStatus,
             "fmi2DoStep is synchronous: no pending status",
         )
     }
@@ -925,11 +877,11 @@ pub unsafe fn get_real_status<M: Model>(
     kind: fmi2StatusKind,
     v: *mut f64,
 ) -> fmi2Status {
-    const F: &str = "fmi2GetRealStatus";
+    const C: Call = Call::GetRealStatus;
+    const F: &str = C.name();
     // SAFETY: contract of the caller.
     unsafe {
-        with_instance::<M>(c, F, |inst| {
-            inst.enter(F)?;
+        with_instance::<M>(c, C, |inst| {
             if kind != fmi2LastSuccessfulTime {
                 return Err(CallError::Invalid {
                     function: F,
@@ -941,7 +893,7 @@ pub unsafe fn get_real_status<M: Model>(
             *slice_mut(v, 1, F, "value")?
                 .first_mut()
                 .expect("one element") = inst.last_successful_time();
-            Ok(fmi2OK)
+            Ok(())
         })
     }
 }
@@ -954,7 +906,7 @@ pub unsafe fn get_integer_status<M: Model>(
     _v: *mut c_int,
 ) -> fmi2Status {
     // SAFETY: contract of the caller.
-    unsafe { unsupported::<M>(c, "fmi2GetIntegerStatus", "there is no Integer status kind") }
+    unsafe { unsupported::<M>(c, Call::GetIntegerStatus, "there is no Integer status kind") }
 }
 
 /// # Safety
@@ -964,11 +916,11 @@ pub unsafe fn get_boolean_status<M: Model>(
     kind: fmi2StatusKind,
     v: *mut fmi2Boolean,
 ) -> fmi2Status {
-    const F: &str = "fmi2GetBooleanStatus";
+    const C: Call = Call::GetBooleanStatus;
+    const F: &str = C.name();
     // SAFETY: contract of the caller.
     unsafe {
-        with_instance::<M>(c, F, |inst| {
-            inst.enter(F)?;
+        with_instance::<M>(c, C, |_| {
             if kind != fmi2Terminated {
                 return Err(CallError::Invalid {
                     function: F,
@@ -981,7 +933,7 @@ pub unsafe fn get_boolean_status<M: Model>(
             *slice_mut(v, 1, F, "value")?
                 .first_mut()
                 .expect("one element") = fmi2False;
-            Ok(fmi2OK)
+            Ok(())
         })
     }
 }
@@ -997,7 +949,7 @@ pub unsafe fn get_string_status<M: Model>(
     unsafe {
         unsupported::<M>(
             c,
-            "fmi2GetStringStatus",
+            Call::GetStringStatus,
             "there is no String status kind (no asynchronous step)",
         )
     }

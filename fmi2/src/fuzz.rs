@@ -10,8 +10,8 @@
 //! bounded number of calls (CI) and longer on demand (`FUZZ_CALLS`, `FUZZ_SEED`).
 
 use crate::ffi;
-use crate::model::Model;
 use crate::types::*;
+use fmi_core::model::Model;
 use std::ffi::{CString, c_char, c_int};
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::{Duration, Instant};
@@ -160,13 +160,13 @@ fn drive<M: Model>(seed: u64, calls: u64, progress: &AtomicU64) -> Report {
     z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
     let mut rng = Rng((z ^ (z >> 31)).max(1));
     let mut report = Report::default();
-    let guid = CString::new(crate::guid::guid::<M>()).expect("GUID without NUL");
+    let guid = CString::new(fmi_core::guid::guid::<M>()).expect("GUID without NUL");
     let callbacks = fmi2CallbackFunctions::with_logger(quiet_logger, std::ptr::null_mut());
     let (nr, ni, nb) = (M::reals().len(), M::integers().len(), M::booleans().len());
     let starts: Vec<f64> = M::reals()
         .iter()
         .map(|v| match v.start {
-            crate::variables::Start::Real(x) => x,
+            fmi_core::variables::Start::Real(x) => x,
             _ => 0.0,
         })
         .collect();

@@ -1,19 +1,19 @@
 //! The export layer on its own, with two tiny models: a first-order lag `dy/dt = (u − y)/τ`
 //! integrated exactly, and the same with one variable renamed (for the GUID).
 
-use fmi2::instance::{CALL_TABLE, Instance};
-use fmi2::{
-    Context, Kind, Logger, Model, ModelError, StateError, StateReader, StateWriter, Values,
-    Variable as V,
+use fmi_core::instance::Instance;
+use fmi_core::{
+    Context, Kind, Model, ModelError, StateError, StateReader, StateWriter, Values, Variable as V,
 };
+use fmi2::calls::CALL_TABLE;
 
-fmi2::variable_table! { real: pub enum R, pub static REALS {
+fmi_core::variable_table! { real: pub enum R, pub static REALS {
     tau => V::parameter("tau", 0.5, "s", "Time constant, s. [E]"),
     u => V::input("u", 1.0, "1", "Input, 1"),
     y => V::output("y", "1", "Output, 1"),
 } }
 
-fmi2::variable_table! { real: pub enum R2, pub static REALS2 {
+fmi_core::variable_table! { real: pub enum R2, pub static REALS2 {
     tau => V::parameter("tau", 0.5, "s", "Time constant, s. [E]"),
     u => V::input("u", 1.0, "1", "Input, 1"),
     y_renamed => V::output("y_renamed", "1", "Output, 1"),
@@ -27,14 +27,14 @@ struct Lag {
 macro_rules! lag_model {
     ($t:ident, $name:literal, $table:ident) => {
         impl Model for $t {
-            const INFO: fmi2::ModelInfo = info_const($name);
-            fn reals() -> &'static [fmi2::Variable] {
+            const INFO: fmi_core::ModelInfo = info_const($name);
+            fn reals() -> &'static [fmi_core::Variable] {
                 $table
             }
-            fn integers() -> &'static [fmi2::Variable] {
+            fn integers() -> &'static [fmi_core::Variable] {
                 &[]
             }
-            fn booleans() -> &'static [fmi2::Variable] {
+            fn booleans() -> &'static [fmi_core::Variable] {
                 &[]
             }
             fn new() -> Self {
@@ -81,8 +81,8 @@ macro_rules! lag_model {
     };
 }
 
-const fn info_const(name: &'static str) -> fmi2::ModelInfo {
-    fmi2::ModelInfo {
+const fn info_const(name: &'static str) -> fmi_core::ModelInfo {
+    fmi_core::ModelInfo {
         model_name: name,
         model_identifier: name,
         description: "first-order lag",
@@ -90,7 +90,7 @@ const fn info_const(name: &'static str) -> fmi2::ModelInfo {
         version: "0",
         copyright: "test",
         license: "test",
-        default_experiment: fmi2::DefaultExperiment {
+        default_experiment: fmi_core::DefaultExperiment {
             start_time: 0.0,
             stop_time: 1.0,
             step_size: 0.01,
@@ -107,11 +107,10 @@ struct Lag2 {
 lag_model!(Lag2, "Lag", REALS2);
 
 fn instance() -> Instance<Lag> {
-    let log = Logger::new(None, std::ptr::null_mut(), "lag", false);
-    let mut i = Instance::<Lag>::new(log, true, &fmi2::guid::guid::<Lag>(), None).unwrap();
-    i.setup_experiment(0.0, Some(10.0)).unwrap();
-    i.enter_initialization_mode().unwrap();
-    i.exit_initialization_mode().unwrap();
+    let mut i = Instance::<Lag>::plain().unwrap();
+    i.setup_experiment("test", 0.0, Some(10.0)).unwrap();
+    i.enter_initialization_mode();
+    i.exit_initialization_mode("test").unwrap();
     i
 }
 
@@ -120,23 +119,23 @@ fn steps_follow_the_closed_form_and_carry_time_exactly() {
     let mut i = instance();
     let mut t = 0.0;
     for h in [0.1, 0.013, 0.5, 0.387] {
-        i.do_step(t, h).unwrap();
+        i.do_step("test", t, h).unwrap();
         t += h;
     }
     let expected = 1.0 - (-t / 0.5f64).exp();
     assert!((i.values()[R::y] - expected).abs() < 1e-14);
     assert!(
-        i.do_step(t + 1e-3, 0.1).is_err(),
+        i.do_step("test", t + 1e-3, 0.1).is_err(),
         "a gap in communication points is refused"
     );
-    assert!(i.do_step(t, 20.0).is_err(), "beyond stopTime");
+    assert!(i.do_step("test", t, 20.0).is_err(), "beyond stopTime");
 }
 
 #[test]
 fn guid_follows_the_interface() {
-    let a = fmi2::guid::guid::<Lag>();
-    assert_eq!(a, fmi2::guid::guid::<Lag>());
-    assert_ne!(a, fmi2::guid::guid::<Lag2>());
+    let a = fmi_core::guid::guid::<Lag>();
+    assert_eq!(a, fmi_core::guid::guid::<Lag>());
+    assert_ne!(a, fmi_core::guid::guid::<Lag2>());
     assert_eq!(a.len(), 38);
     assert!(a.starts_with('{') && a.ends_with('}'));
 }
@@ -159,7 +158,7 @@ fn model_description_lists_outputs_and_units() {
 
 #[test]
 fn call_table_has_the_34_functions_once() {
-    let mut names: Vec<&str> = CALL_TABLE.iter().map(|(n, _)| *n).collect();
+    let mut names: Vec<&str> = CALL_TABLE.iter().map(|(_, n)| *n).collect();
     names.sort();
     names.dedup();
     assert_eq!(names.len(), 34);
@@ -168,13 +167,13 @@ fn call_table_has_the_34_functions_once() {
 #[test]
 fn serialized_state_round_trips_and_rejects_damage() {
     let mut i = instance();
-    i.do_step(0.0, 0.2).unwrap();
+    i.do_step("test", 0.0, 0.2).unwrap();
     let bytes = Instance::<Lag>::serialize(&i.snapshot());
     let s = Instance::<Lag>::deserialize(&bytes).unwrap();
     let mut j = instance();
     j.restore(&s);
-    i.do_step(0.2, 0.3).unwrap();
-    j.do_step(0.2, 0.3).unwrap();
+    i.do_step("test", 0.2, 0.3).unwrap();
+    j.do_step("test", 0.2, 0.3).unwrap();
     assert_eq!(i.values()[R::y].to_bits(), j.values()[R::y].to_bits());
     // A checksum guards the bytes: truncated, extended or any single bit flipped is refused.
     let checksum = |r: Result<_, StateError>| matches!(r, Err(StateError::Malformed(m)) if m.contains("checksum"));
@@ -205,7 +204,7 @@ fn serialized_state_round_trips_and_rejects_damage() {
 #[test]
 fn parameter_files_parse_and_name_bad_lines() {
     let mut v = Values::from_start(REALS, &[], &[]);
-    let n = fmi2::params_file::apply(
+    let n = fmi_core::params_file::apply(
         "# c\n\ntau = 2_0.5 # comment\n",
         "p.toml",
         [REALS, &[], &[]],
@@ -213,9 +212,11 @@ fn parameter_files_parse_and_name_bad_lines() {
     )
     .unwrap();
     assert_eq!((n, v[R::tau]), (1, 20.5));
-    let e = fmi2::params_file::apply("tau 3\n", "p.toml", [REALS, &[], &[]], &mut v).unwrap_err();
+    let e =
+        fmi_core::params_file::apply("tau 3\n", "p.toml", [REALS, &[], &[]], &mut v).unwrap_err();
     assert!(e.starts_with("p.toml:1: expected 'name = value'"), "{e}");
-    let e = fmi2::params_file::apply("u = 3\n", "p.toml", [REALS, &[], &[]], &mut v).unwrap_err();
+    let e =
+        fmi_core::params_file::apply("u = 3\n", "p.toml", [REALS, &[], &[]], &mut v).unwrap_err();
     assert!(e.contains("'u' has causality input"), "{e}");
 }
 
@@ -262,10 +263,10 @@ fn setters_respect_causality_and_phase() {
 fn parameter_files_are_read_only_when_regular_and_small() {
     let dir = std::env::temp_dir().join(format!("fmi2-params-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join(fmi2::params_file::FILE_NAME);
+    let path = dir.join(fmi_core::params_file::FILE_NAME);
     let tables = [REALS, &[][..], &[][..]];
     let mut v = Values::from_start(REALS, &[], &[]);
-    let read = |v: &mut Values| fmi2::params_file::apply_from_resources(Some(&dir), tables, v);
+    let read = |v: &mut Values| fmi_core::params_file::apply_from_resources(Some(&dir), tables, v);
     // A symlink to /dev/zero (it would never end) and a FIFO (it would block forever).
     std::os::unix::fs::symlink("/dev/zero", &path).unwrap();
     let e = read(&mut v).unwrap_err();
@@ -278,7 +279,7 @@ fn parameter_files_are_read_only_when_regular_and_small() {
         std::fs::remove_file(&path).unwrap();
     }
     // Larger than the limit.
-    let big = vec![b'#'; fmi2::params_file::MAX_BYTES as usize + 1];
+    let big = vec![b'#'; fmi_core::params_file::MAX_BYTES as usize + 1];
     std::fs::write(&path, big).unwrap();
     let e = read(&mut v).unwrap_err();
     assert!(e.contains("more than"), "{e}");
@@ -303,10 +304,10 @@ fn a_non_finite_output_is_an_error_naming_it() {
         .unwrap()
     };
     set_u(&mut i, 1.7e308);
-    i.do_step(0.0, 9.0).unwrap();
+    i.do_step("test", 0.0, 9.0).unwrap();
     // y − u overflows to infinity in the next step: the model hands out inf.
     set_u(&mut i, -1.7e308);
-    i.do_step(9.0, 1e-3).unwrap();
+    i.do_step("test", 9.0, 1e-3).unwrap();
     let mut y = 0.0;
     let e = i
         .get(
@@ -362,7 +363,7 @@ fn a_caught_panic_reaches_the_logger_and_not_stderr() {
         return;
     }
     let callbacks = fmi2CallbackFunctions::with_logger(keep, std::ptr::null_mut());
-    let guid = std::ffi::CString::new(fmi2::guid::guid::<Lag>()).unwrap();
+    let guid = std::ffi::CString::new(fmi_core::guid::guid::<Lag>()).unwrap();
     // SAFETY: valid strings and callbacks that outlive the instance.
     unsafe {
         let c = fmi2::ffi::instantiate::<Lag>(

@@ -3,14 +3,13 @@
 //! feedthrough (computed when read), `z` a lag state starting at `z0` (no feedthrough), and
 //! `w = u` only when the switch `pass` is on (off by default).
 
-use fmi2::instance::Instance;
-use fmi2::structure::{Unknown, derive};
-use fmi2::{
-    Context, Kind, Logger, Model, ModelError, StateError, StateReader, StateWriter, Values,
-    Variable as V,
+use fmi_core::instance::Instance;
+use fmi_core::structure::{Unknown, derive};
+use fmi_core::{
+    Context, Kind, Model, ModelError, StateError, StateReader, StateWriter, Values, Variable as V,
 };
 
-fmi2::variable_table! { real: pub enum R, pub static REALS {
+fmi_core::variable_table! { real: pub enum R, pub static REALS {
     k => V::parameter("k", 2.0, "1", "Gain, 1. [E]").range(-10.0, 10.0),
     z0 => V::parameter("z0", 0.25, "1", "Initial lag state, 1. [E]").range(-10.0, 10.0),
     u => V::input("u", 1.0, "1", "Input, 1"),
@@ -19,7 +18,7 @@ fmi2::variable_table! { real: pub enum R, pub static REALS {
     w => V::output("w", "1", "u when pass, else 0, 1"),
 } }
 
-fmi2::variable_table! { boolean: pub enum B, pub static BOOLEANS {
+fmi_core::variable_table! { boolean: pub enum B, pub static BOOLEANS {
     pass => V::boolean_parameter("pass", false, "Whether w follows u. [E]"),
 } }
 
@@ -37,7 +36,7 @@ impl Gain {
 }
 
 impl Model for Gain {
-    const INFO: fmi2::ModelInfo = fmi2::ModelInfo {
+    const INFO: fmi_core::ModelInfo = fmi_core::ModelInfo {
         model_name: "Gain",
         model_identifier: "Gain",
         description: "gain beside a lag",
@@ -45,19 +44,19 @@ impl Model for Gain {
         version: "0",
         copyright: "test",
         license: "test",
-        default_experiment: fmi2::DefaultExperiment {
+        default_experiment: fmi_core::DefaultExperiment {
             start_time: 0.0,
             stop_time: 1.0,
             step_size: 0.1,
         },
     };
-    fn reals() -> &'static [fmi2::Variable] {
+    fn reals() -> &'static [fmi_core::Variable] {
         REALS
     }
-    fn integers() -> &'static [fmi2::Variable] {
+    fn integers() -> &'static [fmi_core::Variable] {
         &[]
     }
-    fn booleans() -> &'static [fmi2::Variable] {
+    fn booleans() -> &'static [fmi_core::Variable] {
         BOOLEANS
     }
     fn new() -> Self {
@@ -137,10 +136,9 @@ fn set(i: &mut Instance<Gain>, r: R, x: f64) {
 
 #[test]
 fn initialization_mode_serves_the_initial_values_of_what_was_set_so_far() {
-    let log = Logger::new(None, std::ptr::null_mut(), "gain", false);
-    let mut i = Instance::<Gain>::new(log, true, &fmi2::guid::guid::<Gain>(), None).unwrap();
-    i.setup_experiment(0.0, None).unwrap();
-    i.enter_initialization_mode().unwrap();
+    let mut i = Instance::<Gain>::plain().unwrap();
+    i.setup_experiment("test", 0.0, None).unwrap();
+    i.enter_initialization_mode();
     assert_eq!((read(&mut i, R::y), read(&mut i, R::z)), (2.0, 0.25));
     set(&mut i, R::u, 3.0);
     set(&mut i, R::z0, -1.5);
@@ -159,20 +157,19 @@ fn initialization_mode_serves_the_initial_values_of_what_was_set_so_far() {
     assert!(e.contains("'k'") && e.contains("11"), "{e}");
     assert_eq!(read(&mut i, R::k), 11.0, "a parameter reads back even so");
     set(&mut i, R::k, -1.0);
-    i.exit_initialization_mode().unwrap();
+    i.exit_initialization_mode("test").unwrap();
     assert_eq!((read(&mut i, R::y), read(&mut i, R::z)), (-3.0, -1.5));
 }
 
 #[test]
 fn a_non_finite_input_is_refused_at_exit_naming_it_and_the_instance_stays_usable() {
-    let log = Logger::new(None, std::ptr::null_mut(), "gain", false);
-    let mut i = Instance::<Gain>::new(log, true, &fmi2::guid::guid::<Gain>(), None).unwrap();
-    i.setup_experiment(0.0, None).unwrap();
-    i.enter_initialization_mode().unwrap();
+    let mut i = Instance::<Gain>::plain().unwrap();
+    i.setup_experiment("test", 0.0, None).unwrap();
+    i.enter_initialization_mode();
     set(&mut i, R::u, f64::NAN);
-    let e = i.exit_initialization_mode().unwrap_err().to_string();
+    let e = i.exit_initialization_mode("test").unwrap_err().to_string();
     assert!(e.contains("'u'") && e.contains("NaN"), "{e}");
     set(&mut i, R::u, 1.0);
-    i.exit_initialization_mode().unwrap();
+    i.exit_initialization_mode("test").unwrap();
     assert_eq!(read(&mut i, R::y), 2.0);
 }

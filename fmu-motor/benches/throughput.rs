@@ -14,7 +14,7 @@ use std::time::Instant;
 
 fn run(seconds: f64) -> (f64, f64) {
     let cb = fmi2CallbackFunctions::NONE;
-    let guid = CString::new(fmi2::guid::guid::<fmu_motor::TractionMotor>()).unwrap();
+    let guid = CString::new(fmi_core::guid::guid::<fmu_motor::TractionMotor>()).unwrap();
     let h = 1e-4;
     let n = (seconds / h).round() as usize;
     // Rotor acceleration of the paper's run-up: 0.948 m/s² · (69/29) / 0.43 m.

@@ -14,7 +14,7 @@ use crate::grid::Grid;
 use crate::inverter::{phase_voltages, vectors};
 use crate::machine::{MachineParams, Propagator};
 use crate::variables::{B, BOOLEANS, I, INTEGERS, R, REALS};
-use fmi2::{Context, ModelError, StateError, StateReader, StateWriter, Values, Variable};
+use fmi_core::{Context, ModelError, StateError, StateReader, StateWriter, Values, Variable};
 use num_complex::Complex64 as C;
 use std::f64::consts::PI;
 
@@ -132,7 +132,7 @@ pub struct TractionMotor {
 fn invalid(name: &'static str, x: f64, expected: String) -> ModelError {
     ModelError::Parameter {
         name,
-        value: fmi2::error::show(x),
+        value: fmi_core::error::show(x),
         expected,
     }
 }
@@ -310,7 +310,7 @@ impl State {
         if self.omega.is_nan() || self.omega.abs() > MAX_SPEED {
             return Err(format!(
                 "rotor speed {} rad/s",
-                fmi2::error::show(self.omega)
+                fmi_core::error::show(self.omega)
             ));
         }
         let ts = cfg.dtc.ts;
@@ -496,8 +496,8 @@ impl TractionMotor {
     }
 }
 
-impl fmi2::Model for TractionMotor {
-    const INFO: fmi2::ModelInfo = fmi2::ModelInfo {
+impl fmi_core::Model for TractionMotor {
+    const INFO: fmi_core::ModelInfo = fmi_core::ModelInfo {
         model_name: "TractionMotor",
         model_identifier: "TractionMotor",
         description: "High-speed train traction motor: dq induction machine (Eqs. 4-7), two-level VSI (U0..U7, Eq. 8), direct torque control with speed PI (Eqs. 13-14), grid power (Eq. 12)",
@@ -505,7 +505,7 @@ impl fmi2::Model for TractionMotor {
         version: env!("CARGO_PKG_VERSION"),
         copyright: "Copyright (c) 2026 The traction-drive-fmu developers",
         license: "MIT OR Apache-2.0 (LICENSE-MIT, LICENSE-APACHE); third-party licences in documentation/licenses/",
-        default_experiment: fmi2::DefaultExperiment {
+        default_experiment: fmi_core::DefaultExperiment {
             start_time: 0.0,
             stop_time: 0.5,
             step_size: 1e-4,
@@ -550,7 +550,7 @@ impl fmi2::Model for TractionMotor {
 
     fn do_step(&mut self, v: &mut Values, t: f64, h: f64, ctx: &Context) -> Result<(), ModelError> {
         let cfg = self.cfg.as_mut().expect("initialised before stepping");
-        fmi2::model::bounded_step(h, cfg.dtc.ts)?;
+        fmi_core::model::bounded_step(h, cfg.dtc.ts)?;
         let st = &mut self.st;
         st.dtc.events = 0;
         st.peak = 0.0;
@@ -692,7 +692,7 @@ impl fmi2::Model for TractionMotor {
             if env_omega.is_nan() || env_omega.abs() > MAX_SPEED {
                 return Err(StateError::Malformed(format!(
                     "envelope speed {} rad/s",
-                    fmi2::error::show(env_omega)
+                    fmi_core::error::show(env_omega)
                 )));
             }
             // The envelope of the last sample, as the outputs of a step without one use it.

@@ -3,9 +3,9 @@
 //! Source tags (parameters.md): \[P\] the paper, \[S\] a published source, \[M\] commonly quoted,
 //! \[E\] engineering estimate or derived.
 
-use fmi2::Variable as V;
+use fmi_core::Variable as V;
 
-fmi2::variable_table! { real: pub enum R, pub static REALS {
+fmi_core::variable_table! { real: pub enum R, pub static REALS {
     // ---- machine (T-equivalent circuit, per phase, power-invariant frame) ----
     Rs => V::parameter("Rs", 0.12, "Ohm", "Stator resistance per phase, Ohm. [E] typical for a 300 kW traction motor (0.10-0.15 changes little)").display("mOhm").range(0.0001, 10.0),
     Rr => V::parameter("Rr", 0.166, "Ohm", "Rotor resistance per phase referred to the stator, Ohm. [E] from the 2 Hz rated slip of a 300 kW, 2000 V, 140 Hz, 4140 rpm MT205-class nameplate [M]").display("mOhm").range(0.0001, 10.0),
@@ -78,7 +78,7 @@ fmi2::variable_table! { real: pub enum R, pub static REALS {
     P_grid => V::output("P_grid", "W", "Catenary power by Eq. (12) for n_grid_motors motors like this one plus the auxiliary load, W, positive = drawn (P_F), negative = fed back (-P_B)").display("kW"),
 } }
 
-fmi2::variable_table! { integer: pub enum I, pub static INTEGERS {
+fmi_core::variable_table! { integer: pub enum I, pub static INTEGERS {
     n_p => V::integer_parameter("n_p", 2, "Number of pole pairs. [P] 49 Hz stator = 2 x 24.5 Hz pinion rotation").range(1.0, 20.0),
     control_mode => V::integer_parameter("control_mode", 0, "0 = speed control (speed PI on omega_ref - omega_m gives T_ref; [P] the paper's mode), 1 = torque control (T_ref = T_ref_in)").range(0.0, 1.0),
     n_grid_motors => V::integer_parameter("n_grid_motors", 16, "Number of motors in Eq. (12): the '16' read as 4 motor cars x 4 motors of an 8-car train, applied to braking too. [P]/[E]").range(1.0, 1000.0),
@@ -90,6 +90,6 @@ fmi2::variable_table! { integer: pub enum I, pub static INTEGERS {
     status => V::integer_output("status", "Drive status over the last step, a sum of flags: 1 magnetising (torque held at 0), 2 torque demand beyond the envelope (limited to T_limit), 4 current guard acted (|i_s| reached I_max), 8 rotor speed beyond omega_max, 16 torque not held (more than 3 bands off for 20 ms), 32 field weakening, 64 stator flux more than 2 bands below its reference for 2 ms (voltage insufficient). 0 = inside the envelope at full flux"),
 } }
 
-fmi2::variable_table! { boolean: pub enum B, pub static BOOLEANS {
+fmi_core::variable_table! { boolean: pub enum B, pub static BOOLEANS {
     lumped_mechanics => V::boolean_parameter("lumped_mechanics", false, "true: integrate Eq. (7) with J, D and T_load inside the FMU (stand-alone start-up); false: take omega_m from outside (coupled to the vehicle FMU; [P] the paper's set-up)"),
 } }

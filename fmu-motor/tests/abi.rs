@@ -27,7 +27,7 @@ fn callbacks(log: &Log) -> fmi2CallbackFunctions {
 }
 
 fn guid() -> CString {
-    CString::new(fmi2::guid::guid::<fmu_motor::TractionMotor>()).unwrap()
+    CString::new(fmi_core::guid::guid::<fmu_motor::TractionMotor>()).unwrap()
 }
 
 struct Fmu {
@@ -189,7 +189,7 @@ fn all_34_functions_are_exported_and_in_the_call_table() {
     distinct.sort_unstable();
     distinct.dedup();
     assert_eq!(distinct.len(), 34);
-    assert_eq!(fmi2::instance::CALL_TABLE.len(), 34);
+    assert_eq!(fmi2::calls::CALL_TABLE.len(), 34);
     assert_eq!(
         unsafe { CStr::from_ptr(fmi2GetVersion()) }
             .to_str()
@@ -437,7 +437,7 @@ fn impossible_parameters_fail_initialization_naming_them() {
             f.expect_error(fmi2ExitInitializationMode(f.c), needle);
             // Nothing is lost: correct the value and initialise.
             let good = match r.spec().start {
-                fmi2::Start::Real(x) => x,
+                fmi_core::Start::Real(x) => x,
                 _ => unreachable!(),
             };
             assert_eq!(f.set(r, good), fmi2OK);
@@ -504,7 +504,7 @@ fn fmu_state_get_set_and_serialize_continue_bit_identically() {
 /// what a crafted state would carry.
 fn reseal(mut b: Vec<u8>) -> Vec<u8> {
     let n = b.len() - 8;
-    let sum = fmi2::instance::fnv1a(&b[..n], 0);
+    let sum = fmi_core::instance::fnv1a(&b[..n], 0);
     b[n..].copy_from_slice(&sum.to_le_bytes());
     b
 }
@@ -539,7 +539,7 @@ fn crafted_states_with_a_valid_checksum_are_checked_like_initialisation() {
         );
         let bytes: Vec<u8> = raw.iter().map(|&c| c as u8).collect();
         let rr = match R::Rr.spec().start {
-            fmi2::Start::Real(x) => x,
+            fmi_core::Start::Real(x) => x,
             _ => unreachable!(),
         };
         // The model's own speeds (their last copy), the FMU time, a parameter.

@@ -8,10 +8,10 @@ use std::path::Path;
 #[test]
 fn model_description_and_documentation_are_current() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../modelDescription");
-    fmi2::golden::check_model_files::<TractionMotor>(&dir, EQUATIONS_HTML).unwrap();
+    fmi2::check_model_files::<TractionMotor>(&dir, EQUATIONS_HTML).unwrap();
 }
 
 #[test]
 fn every_parameter_names_its_source() {
-    fmi2::golden::check_parameter_sources::<TractionMotor>().unwrap();
+    fmi_core::golden::check_parameter_sources::<TractionMotor>().unwrap();
 }

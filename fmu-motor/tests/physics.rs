@@ -294,7 +294,7 @@ fn communication_step_need_not_be_a_multiple_of_ts() {
     let last = 0.02 - b.time();
     if last > 1e-12 {
         let t = b.time();
-        b.inst.do_step(t, last).unwrap();
+        b.inst.do_step("test", t, last).unwrap();
     }
     assert!((a.time() - b.time()).abs() < 1e-12);
     for r in [R::psi_s_alpha, R::psi_s_beta, R::i_s_a, R::i_r_b, R::T_e] {

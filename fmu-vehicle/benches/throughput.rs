@@ -20,7 +20,7 @@ const FORMER: Setup = (1, 0, 5e-5);
 
 fn run(seconds: f64, (multirate, seat, h_int): Setup) -> (f64, f64) {
     let cb = fmi2CallbackFunctions::NONE;
-    let guid = CString::new(fmi2::guid::guid::<fmu_vehicle::MotorCar>()).unwrap();
+    let guid = CString::new(fmi_core::guid::guid::<fmu_vehicle::MotorCar>()).unwrap();
     let h = 1e-4;
     let ins = [R::T_m1, R::T_m2, R::T_m3, R::T_m4].map(|r| r.vr());
     let outs = [R::omega_m1, R::omega_m2, R::omega_m3, R::omega_m4, R::v].map(|r| r.vr());

@@ -8,7 +8,7 @@ use crate::dynamics::{Diag, Vehicle};
 use crate::integrators::{Multirate, multirate_step, rk4_step};
 use crate::setup::build;
 use crate::variables::{I, INTEGERS, R, REALS};
-use fmi2::{Context, ModelError, StateError, StateReader, StateWriter, Values, Variable};
+use fmi_core::{Context, ModelError, StateError, StateReader, StateWriter, Values, Variable};
 
 #[derive(Debug, Clone)]
 pub struct MotorCar {
@@ -112,7 +112,7 @@ impl MotorCar {
         let table = DIAGNOSTIC.get_or_init(|| {
             (0..REALS.len() as u32)
                 .map(|vr| {
-                    REALS[vr as usize].causality == fmi2::Causality::Output
+                    REALS[vr as usize].causality == fmi_core::Causality::Output
                         && !KINEMATIC.iter().any(|r| r.vr() == vr)
                 })
                 .collect()
@@ -191,8 +191,8 @@ pub fn running_state(veh: &Vehicle, v0: f64, y: &mut [f64]) {
     }
 }
 
-impl fmi2::Model for MotorCar {
-    const INFO: fmi2::ModelInfo = fmi2::ModelInfo {
+impl fmi_core::Model for MotorCar {
+    const INFO: fmi_core::ModelInfo = fmi_core::ModelInfo {
         model_name: "MotorCar",
         model_identifier: "MotorCar",
         description: "High-speed train motor car, 66 DOF (Table 2): car body, 2 bogie frames, 4 wheelsets, 8 axle boxes, 4 gearboxes, gears, pinions and motor rotors; nonlinear suspension, time-varying helical gear mesh (ISO 6336), Hertz + Polach wheel-rail contact, running resistance Eq. (15)",
@@ -200,7 +200,7 @@ impl fmi2::Model for MotorCar {
         version: env!("CARGO_PKG_VERSION"),
         copyright: "Copyright (c) 2026 The traction-drive-fmu developers",
         license: "MIT OR Apache-2.0 (LICENSE-MIT, LICENSE-APACHE); third-party licences in documentation/licenses/",
-        default_experiment: fmi2::DefaultExperiment {
+        default_experiment: fmi_core::DefaultExperiment {
             start_time: 0.0,
             stop_time: 2.0,
             step_size: 1e-4,
@@ -258,7 +258,7 @@ impl fmi2::Model for MotorCar {
         h: f64,
         _ctx: &Context,
     ) -> Result<(), ModelError> {
-        fmi2::model::bounded_step(h, self.h)?;
+        fmi_core::model::bounded_step(h, self.h)?;
         let tm = Self::inputs(v);
         let veh = self
             .vehicle
@@ -278,14 +278,14 @@ impl fmi2::Model for MotorCar {
         // smallest) is below it.
         let substep = |y: &[f64]| self.h.min(veh.creep_step(y));
         let planned = (remaining / substep(&self.y)).ceil();
-        if planned > fmi2::model::MAX_INTERNAL_STEPS {
+        if planned > fmi_core::model::MAX_INTERNAL_STEPS {
             return Err(ModelError::Input {
                 name: "communicationStepSize",
-                value: fmi2::error::show(h),
+                value: fmi_core::error::show(h),
                 expected: format!(
                     "a step of at most {:e} internal steps: this one needs {planned:e} substeps of {} s (the creep step of a slow car)",
-                    fmi2::model::MAX_INTERNAL_STEPS,
-                    fmi2::error::show(substep(&self.y))
+                    fmi_core::model::MAX_INTERNAL_STEPS,
+                    fmi_core::error::show(substep(&self.y))
                 ),
             });
         }
@@ -300,10 +300,10 @@ impl fmi2::Model for MotorCar {
             rk4_step(veh, &mut self.y, &tm, left / n, &mut self.scratch);
             left -= left / n;
             taken += 1.0;
-            if taken > 2.0 * fmi2::model::MAX_INTERNAL_STEPS {
+            if taken > 2.0 * fmi_core::model::MAX_INTERNAL_STEPS {
                 return Err(ModelError::Other(format!(
                     "fmi2DoStep: more than {:e} substeps in one step (the car slowed into creep modes too stiff for the step)",
-                    2.0 * fmi2::model::MAX_INTERNAL_STEPS
+                    2.0 * fmi_core::model::MAX_INTERNAL_STEPS
                 )));
             }
         }
@@ -324,15 +324,15 @@ impl fmi2::Model for MotorCar {
         Ok(())
     }
 
-    fn refresh(&mut self, values: &mut Values, kind: fmi2::Kind, vrs: &[u32]) {
+    fn refresh(&mut self, values: &mut Values, kind: fmi_core::Kind, vrs: &[u32]) {
         if self.diagnostics_stale
-            && kind == fmi2::Kind::Real
+            && kind == fmi_core::Kind::Real
             && vrs.iter().any(|&vr| Self::is_diagnostic(vr))
         {
             self.write_diagnostics(values);
             self.diagnostics_stale = false;
         }
-        if self.energy_stale && kind == fmi2::Kind::Real && vrs.contains(&R::E_mech.vr()) {
+        if self.energy_stale && kind == fmi_core::Kind::Real && vrs.contains(&R::E_mech.vr()) {
             self.write_energy(values);
             self.energy_stale = false;
         }

@@ -12,7 +12,7 @@ use crate::gear::{Gear, GearTable};
 use crate::hertz::hertz;
 use crate::integrators::MIN_CREEP_STEP;
 use crate::variables::{I, R};
-use fmi2::{ModelError, Values};
+use fmi_core::{ModelError, Values};
 
 /// Geometry of wheelset `j` (0..3, front to rear): axle x, drive direction σ, bogie index.
 pub fn axle(l_c: f64, l_t: f64, j: usize) -> (f64, f64, usize) {
@@ -105,7 +105,7 @@ fn checked_gear(v: &Values) -> Result<Gear, ModelError> {
     {
         return Err(ModelError::Parameter {
             name: "m_n",
-            value: fmi2::error::show(v[R::m_n]),
+            value: fmi_core::error::show(v[R::m_n]),
             expected: format!(
                 "gear parameters (m_n with b_gear, beta, x_pin, x_gear, z_p, z_g) that give contact ratios eps_alpha in (1, 3) and eps_beta in [0, 10) (these give {:.3} and {:.3e}) and a finite mesh stiffness ({:.3e} N/m)",
                 gear.eps_alpha, gear.eps_beta, gear.k_mean
@@ -436,7 +436,7 @@ fn check_seat_step(v: &Values) -> Result<(), ModelError> {
     }
     Err(ModelError::Parameter {
         name: "h_int",
-        value: fmi2::error::show(v[R::h_int]),
+        value: fmi_core::error::show(v[R::h_int]),
         expected: format!(
             "at most {limit:.3e} s with gear_seat = 0: the gear's seat mode ({:.0} Hz, from k_gw, J_g, J_w) needs it for RK4 (or gear_seat = 1)",
             omega / std::f64::consts::TAU
@@ -496,7 +496,7 @@ pub fn build(v: &Values) -> Result<Vehicle, ModelError> {
     if at_rest < MIN_CREEP_STEP {
         return Err(ModelError::Parameter {
             name: "v_eps",
-            value: fmi2::error::show(v[R::v_eps]),
+            value: fmi_core::error::show(v[R::v_eps]),
             expected: format!(
                 "a creep regularisation speed of at least {:.3e} m/s: with this one the creep modes at rest need substeps of {at_rest:.3e} s, below the {MIN_CREEP_STEP:e} s the car integrates at least",
                 v[R::v_eps] * MIN_CREEP_STEP / at_rest

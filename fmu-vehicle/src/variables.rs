@@ -2,7 +2,7 @@
 //! issue and parameters.md; edit here). Value references are positions in these tables.
 //! Source tags: \[P\] paper, \[S\] published source, \[M\] commonly quoted, \[E\] estimate/derived.
 
-use fmi2::Variable as V;
+use fmi_core::Variable as V;
 
 /// How far from its sourced default a parameter may go, as a factor either way: enough for
 /// any motor car or study, not for values that make the model meaningless or a step endless
@@ -11,7 +11,7 @@ const PLAUSIBLE: f64 = 1e3;
 
 const fn default_of(v: &V) -> f64 {
     match v.start {
-        fmi2::Start::Real(x) => x,
+        fmi_core::Start::Real(x) => x,
         _ => panic!("a real parameter has a real start value"),
     }
 }
@@ -30,7 +30,7 @@ const fn non_negative(v: V) -> V {
     v.range(0.0, PLAUSIBLE * if d > 1.0 { d } else { 1.0 })
 }
 
-fmi2::variable_table! { real: pub enum R, pub static REALS {
+fmi_core::variable_table! { real: pub enum R, pub static REALS {
     r0 => positive(V::parameter("r0", 0.43, "m", "Rolling radius of the wheels (860 mm worn LMA wheel). [S][P] 153.7 rad/s rotor = 100 km/h").display("mm")),
     b0 => positive(V::parameter("b0", 0.7465, "m", "Half distance of the wheel-rail contact points. [S]").display("mm")),
     l_t => positive(V::parameter("l_t", 1.25, "m", "Half wheelbase of a bogie. [S]")),
@@ -244,7 +244,7 @@ fmi2::variable_table! { real: pub enum R, pub static REALS {
     W_net => V::output("W_net", "J", "Integral of motor and resistance power minus all dissipation since initialisation, J (E_mech - E_mech(0) - W_net is the energy residual)").display("kJ"),
 } }
 
-fmi2::variable_table! { integer: pub enum I, pub static INTEGERS {
+fmi_core::variable_table! { integer: pub enum I, pub static INTEGERS {
     multirate => V::integer_parameter("multirate", 0, "Integrator: 0 = single-rate RK4 of all 66 DOF at h_int; 1 = multirate RK4 (drive trains at h_int, everything else at 2 h_int, contact torque on the spins linearised over the slow step: faster with gear_seat = 0, first-order accurate in the coupling; a communication step shorter than 2 h_int is stepped single-rate). [E]").range(0.0, 1.0),
     gear_seat => V::integer_parameter("gear_seat", 1, "How each gear sits on its axle: 1 = rigidly (a constraint: the gear turns with its wheelset, whose spin inertia includes the gear's; T_gear_axle is the constraint torque; k_gw and c_gw are not used; the gear keeps its coordinate, so the state has the paper's 66 coordinates with 62 independent); 0 = through the torsional restraint k_gw, c_gw, whose 5 kHz mode only holds the gear on its axle and needs h_int <= 5e-5 s. [E] the press fit is stiff: the two differ by about 1e-3 in mesh force and under 1e-6 in car speed").range(0.0, 1.0),
     adhesion => V::integer_parameter("adhesion", 0, "Rail condition of the Polach creep law: 0 = dry, 1 = wet. [M] Polach 2005 parameter sets").range(0.0, 1.0),

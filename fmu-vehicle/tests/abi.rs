@@ -107,7 +107,7 @@ fn impossible_parameters_are_refused_by_name() {
         );
         // Nothing lost: restore and initialise.
         let good = match r.spec().start {
-            fmi2::Start::Real(x) => x,
+            fmi_core::Start::Real(x) => x,
             _ => unreachable!(),
         };
         assert_eq!(car.set(r, good), fmi2OK, "{r:?} restore: {}", car.last());
@@ -196,7 +196,7 @@ fn instantiate(
         logger,
         &*log as *const Log as *mut c_void,
     ));
-    let guid = CString::new(fmi2::guid::guid::<fmu_vehicle::MotorCar>()).unwrap();
+    let guid = CString::new(fmi_core::guid::guid::<fmu_vehicle::MotorCar>()).unwrap();
     let uri = resources.map(|r| CString::new(format!("file://{}", r.display())).unwrap());
     let res = uri.as_ref().map_or(std::ptr::null(), |u| u.as_ptr());
     let c = unsafe {

@@ -8,12 +8,12 @@ use std::path::Path;
 #[test]
 fn model_description_and_documentation_are_current() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../modelDescription");
-    fmi2::golden::check_model_files::<MotorCar>(&dir, EQUATIONS_HTML).unwrap();
+    fmi2::check_model_files::<MotorCar>(&dir, EQUATIONS_HTML).unwrap();
 }
 
 #[test]
 fn every_parameter_names_its_source() {
-    fmi2::golden::check_parameter_sources::<MotorCar>().unwrap();
+    fmi_core::golden::check_parameter_sources::<MotorCar>().unwrap();
 }
 
 #[test]

@@ -16,24 +16,28 @@ fn a_step_that_needs_too_many_substeps_is_refused_and_changes_nothing() {
     let mut car = Car::new(&[(R::v_eps, 0.03)], &[]);
     car.torque(2500.0);
     let before = (car.state().to_vec(), car.reals(), car.inst.time());
-    let e = car.inst.do_step(0.0, 10.0).unwrap_err().to_string();
+    let e = car.inst.do_step("test", 0.0, 10.0).unwrap_err().to_string();
     assert!(
         e.contains("communicationStepSize") && e.contains("substeps"),
         "{e}"
     );
     assert_eq!((car.state().to_vec(), car.reals(), car.inst.time()), before);
     // A step the model can take goes on from the same state.
-    car.inst.do_step(0.0, 1e-3).unwrap();
+    car.inst.do_step("test", 0.0, 1e-3).unwrap();
 }
 
 #[test]
 fn a_creep_regularisation_too_small_to_integrate_is_refused_naming_it() {
     let mut car = Car::instantiated();
     car.set(R::v_eps, 5e-4);
-    let e = car.inst.exit_initialization_mode().unwrap_err().to_string();
+    let e = car
+        .inst
+        .exit_initialization_mode("test")
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("'v_eps'") && e.contains("1e-6 s"), "{e}");
     car.set(R::v_eps, 0.1);
-    car.inst.exit_initialization_mode().unwrap();
+    car.inst.exit_initialization_mode("test").unwrap();
 }
 
 #[test]
@@ -45,7 +49,7 @@ fn a_step_that_is_not_a_multiple_of_the_internal_step_is_taken_whole() {
         car.torque(1000.0);
         let mut t = 0.0;
         for &h in steps {
-            car.inst.do_step(t, h).unwrap();
+            car.inst.do_step("test", t, h).unwrap();
             t += h;
         }
         (car.get(R::x), car.get(R::v))
@@ -98,7 +102,7 @@ fn outputs_between_steps_are_those_of_the_step_whatever_the_inputs_are_set_to() 
         fmu_vehicle::variables::REALS
             .iter()
             .zip(all)
-            .filter(|(v, _)| v.causality == fmi2::Causality::Output)
+            .filter(|(v, _)| v.causality == fmi_core::Causality::Output)
             .map(|(_, &x)| x)
             .collect()
     };
@@ -109,8 +113,12 @@ fn outputs_between_steps_are_those_of_the_step_whatever_the_inputs_are_set_to() 
 fn the_compliant_seat_asks_for_the_step_of_its_own_mode() {
     let mut car = Car::instantiated();
     car.inst.set_integer(I::gear_seat.vr(), 0).unwrap();
-    let e = car.inst.exit_initialization_mode().unwrap_err().to_string();
+    let e = car
+        .inst
+        .exit_initialization_mode("test")
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("'h_int'") && e.contains("gear_seat = 0"), "{e}");
     car.set(R::h_int, 5e-5);
-    car.inst.exit_initialization_mode().unwrap();
+    car.inst.exit_initialization_mode("test").unwrap();
 }

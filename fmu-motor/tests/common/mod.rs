@@ -2,8 +2,7 @@
 //! functions use (the ABI tests call the C functions themselves).
 #![allow(dead_code)]
 
-use fmi2::Logger;
-use fmi2::instance::Instance;
+use fmi_core::instance::Instance;
 use fmu_motor::TractionMotor;
 use fmu_motor::machine::MachineParams;
 use fmu_motor::variables::{B, I, R};
@@ -17,11 +16,9 @@ pub struct Motor {
 impl Motor {
     /// Instantiated, not yet initialised.
     pub fn instantiated() -> Motor {
-        let logger = Logger::new(None, std::ptr::null_mut(), "test", false);
-        let guid = fmi2::guid::guid::<TractionMotor>();
-        let mut inst = Instance::new(logger, true, &guid, None).expect("instantiate");
-        inst.setup_experiment(0.0, None).unwrap();
-        inst.enter_initialization_mode().unwrap();
+        let mut inst = Instance::plain().expect("instantiate");
+        inst.setup_experiment("test", 0.0, None).unwrap();
+        inst.enter_initialization_mode();
         Motor { inst, h: 1e-4 }
     }
 
@@ -37,7 +34,9 @@ impl Motor {
         for &(b, x) in bools {
             m.inst.set_boolean(b.vr(), x).unwrap();
         }
-        m.inst.exit_initialization_mode().expect("valid parameters");
+        m.inst
+            .exit_initialization_mode("test")
+            .expect("valid parameters");
         m
     }
 
@@ -63,7 +62,7 @@ impl Motor {
     }
     pub fn step(&mut self) {
         let t = self.inst.time();
-        self.inst.do_step(t, self.h).expect("step");
+        self.inst.do_step("test", t, self.h).expect("step");
     }
     /// Steps for `duration` seconds, calling `f` after each step.
     pub fn run(&mut self, duration: f64, mut f: impl FnMut(&Motor)) {
@@ -86,12 +85,12 @@ impl Motor {
 /// Machine constants from the default parameter values (the declared start values).
 pub fn default_machine() -> MachineParams {
     let start = |r: R| match r.spec().start {
-        fmi2::Start::Real(x) => x,
+        fmi_core::Start::Real(x) => x,
         _ => unreachable!(),
     };
     let lm = start(R::Lm);
     let p = match I::n_p.spec().start {
-        fmi2::Start::Integer(x) => f64::from(x),
+        fmi_core::Start::Integer(x) => f64::from(x),
         _ => unreachable!(),
     };
     MachineParams::new(
@@ -106,7 +105,7 @@ pub fn default_machine() -> MachineParams {
 
 pub fn start_value(r: R) -> f64 {
     match r.spec().start {
-        fmi2::Start::Real(x) => x,
+        fmi_core::Start::Real(x) => x,
         _ => unreachable!("{r:?} has no real start value"),
     }
 }

@@ -1,8 +1,8 @@
 //! A safe driver for MotorCar instances in tests (through the same `Instance` as the C ABI).
 #![allow(dead_code)]
 
-use fmi2::instance::Instance;
-use fmi2::{Logger, Values};
+use fmi_core::Values;
+use fmi_core::instance::Instance;
 use fmu_vehicle::MotorCar;
 use fmu_vehicle::variables::{I, R};
 
@@ -13,11 +13,9 @@ pub struct Car {
 
 impl Car {
     pub fn instantiated() -> Car {
-        let logger = Logger::new(None, std::ptr::null_mut(), "test", false);
-        let guid = fmi2::guid::guid::<MotorCar>();
-        let mut inst = Instance::new(logger, true, &guid, None).expect("instantiate");
-        inst.setup_experiment(0.0, None).unwrap();
-        inst.enter_initialization_mode().unwrap();
+        let mut inst = Instance::plain().expect("instantiate");
+        inst.setup_experiment("test", 0.0, None).unwrap();
+        inst.enter_initialization_mode();
         Car { inst, h: 1e-4 }
     }
     pub fn new(reals: &[(R, f64)], ints: &[(I, i32)]) -> Car {
@@ -28,7 +26,9 @@ impl Car {
         for &(i, x) in ints {
             c.inst.set_integer(i.vr(), x).unwrap();
         }
-        c.inst.exit_initialization_mode().expect("valid parameters");
+        c.inst
+            .exit_initialization_mode("test")
+            .expect("valid parameters");
         c
     }
     pub fn set(&mut self, r: R, x: f64) {
@@ -51,7 +51,7 @@ impl Car {
     /// computed on demand are current for `get`.
     pub fn step(&mut self) {
         let t = self.inst.time();
-        self.inst.do_step(t, self.h).expect("step");
+        self.inst.do_step("test", t, self.h).expect("step");
         self.reals();
     }
     pub fn run(&mut self, duration: f64, mut f: impl FnMut(&Car)) {

@@ -1,47 +1,36 @@
-//! One FMU instance: the call-sequence state machine of FMI 2.0 Co-Simulation (as a table),
-//! the variable values, time keeping, and FMU states. Everything here is safe Rust; the C
-//! boundary is in [`crate::ffi`].
+//! One FMU instance, as every FMI version has it: the variable values, the lifecycle
+//! (instantiated, initialising, stepping, terminated, failed), time keeping, and FMU states.
+//! Which call is allowed in which state is the layer's table (each FMI version has its own);
+//! the engine checks arguments, values and the model's answers. Everything here is safe
+//! Rust; the C boundaries are in the layers (`fmi2::ffi`, `fmi3::ffi`).
 
 use crate::error::{CallError, ModelError, StateError};
-use crate::guid::guid;
 use crate::logger::Logger;
 use crate::model::{Context, Model};
 use crate::serial::{StateReader, StateWriter};
 use crate::variables::{Kind, SetPhase, Values, Variable};
+use std::marker::PhantomData;
 use std::path::PathBuf;
 
-/// The states of the FMI 2.0 Co-Simulation state machine (`fmi2StepInProgress` never occurs:
-/// `fmi2DoStep` is synchronous).
+/// The lifecycle states every FMI version's Co-Simulation state machine has (the numbers are
+/// those of FMI 2.0's `fmi2ModelState`, kept in serialized states).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum State {
     Instantiated = 1,
     InitializationMode = 2,
-    StepComplete = 4,
-    StepFailed = 8,
-    StepCanceled = 16,
+    /// Between communication steps (FMI 2.0 "StepComplete", FMI 3.0 "Step Mode").
+    Stepping = 4,
     Terminated = 32,
+    /// After an error the instance cannot recover from.
     Error = 64,
 }
 
 impl State {
-    pub fn name(self) -> &'static str {
-        match self {
-            State::Instantiated => "Instantiated",
-            State::InitializationMode => "InitializationMode",
-            State::StepComplete => "StepComplete",
-            State::StepFailed => "StepFailed",
-            State::StepCanceled => "StepCanceled",
-            State::Terminated => "Terminated",
-            State::Error => "Error",
-        }
-    }
     fn from_code(code: u64) -> Option<State> {
         [
             State::Instantiated,
             State::InitializationMode,
-            State::StepComplete,
-            State::StepFailed,
-            State::StepCanceled,
+            State::Stepping,
             State::Terminated,
             State::Error,
         ]
@@ -50,76 +39,37 @@ impl State {
     }
 }
 
-const INST: u32 = State::Instantiated as u32;
-const INIT: u32 = State::InitializationMode as u32;
-const DONE: u32 = State::StepComplete as u32;
-const FAIL: u32 = State::StepFailed as u32;
-const CANC: u32 = State::StepCanceled as u32;
-const TERM: u32 = State::Terminated as u32;
-const ERR: u32 = State::Error as u32;
-const LIVE: u32 = INST | INIT | DONE | FAIL | CANC | TERM | ERR;
-const READABLE: u32 = INIT | DONE | FAIL | CANC | TERM | ERR;
-const WRITABLE: u32 = INST | INIT | DONE;
-
-/// Declares the call table once: the data (`CALL_TABLE`, for tests and documentation) and
-/// the lookup `allowed`, compiled to a `match` (it runs on every FMI call).
-macro_rules! call_table {
-    ($($name:literal => $mask:expr),* $(,)?) => {
-        /// Which states each FMI function may be called in (FMI 2.0, section 4.2.4). The 34
-        /// functions of the common and Co-Simulation API; `fmi2Instantiate`, `fmi2GetVersion`
-        /// and `fmi2GetTypesPlatform` need no instance.
-        pub static CALL_TABLE: &[(&str, u32)] = &[$(($name, $mask)),*];
-
-        // Inlined so that the match on a constant name folds to the constant mask.
-        #[inline(always)]
-        fn allowed(function: &str) -> u32 {
-            match function {
-                $($name => $mask,)*
-                _ => 0,
-            }
-        }
-    };
+/// What an FMI version's layer tells the engine: the salts of its handle tags (a handle of
+/// the same model's FMU of another version is refused) and its instantiation token.
+pub trait Version: 'static {
+    const INSTANCE_SALT: u64;
+    const SNAPSHOT_SALT: u64;
+    /// The token that the model description carries and instantiation must present.
+    fn token<M: Model>() -> String;
+    /// The value reference of the `index`-th variable of type `kind` (FMI 2.0 numbers each
+    /// type from 0; FMI 3.0 needs them unique across types).
+    fn value_reference(kind: Kind, index: u32) -> u32 {
+        let _ = kind;
+        index
+    }
+    /// The name of the type in the model description.
+    fn type_name(kind: Kind) -> &'static str {
+        kind.as_str()
+    }
 }
 
-call_table! {
-    "fmi2GetTypesPlatform" => u32::MAX,
-    "fmi2GetVersion" => u32::MAX,
-    "fmi2SetDebugLogging" => LIVE,
-    "fmi2Instantiate" => u32::MAX,
-    "fmi2FreeInstance" => LIVE,
-    "fmi2SetupExperiment" => INST,
-    "fmi2EnterInitializationMode" => INST,
-    "fmi2ExitInitializationMode" => INIT,
-    "fmi2Terminate" => DONE | FAIL | CANC,
-    "fmi2Reset" => LIVE,
-    "fmi2GetReal" => READABLE,
-    "fmi2GetInteger" => READABLE,
-    "fmi2GetBoolean" => READABLE,
-    "fmi2GetString" => READABLE,
-    "fmi2SetReal" => WRITABLE,
-    "fmi2SetInteger" => WRITABLE,
-    "fmi2SetBoolean" => WRITABLE,
-    "fmi2SetString" => WRITABLE,
-    "fmi2GetFMUstate" => LIVE,
-    "fmi2SetFMUstate" => LIVE,
-    "fmi2FreeFMUstate" => LIVE,
-    "fmi2SerializedFMUstateSize" => LIVE,
-    "fmi2SerializeFMUstate" => LIVE,
-    "fmi2DeSerializeFMUstate" => LIVE,
-    "fmi2GetDirectionalDerivative" => READABLE,
-    "fmi2SetRealInputDerivatives" => WRITABLE,
-    "fmi2GetRealOutputDerivatives" => DONE | FAIL | CANC | TERM | ERR,
-    "fmi2DoStep" => DONE,
-    "fmi2CancelStep" => 0,
-    "fmi2GetStatus" => DONE | FAIL | CANC | TERM,
-    "fmi2GetRealStatus" => DONE | FAIL | CANC | TERM,
-    "fmi2GetIntegerStatus" => DONE | FAIL | CANC | TERM,
-    "fmi2GetBooleanStatus" => DONE | FAIL | CANC | TERM,
-    "fmi2GetStringStatus" => DONE | FAIL | CANC | TERM,
+/// The engine on its own, for the layer's probes and for tests that drive a model without a
+/// C boundary.
+pub struct Plain;
+
+impl Version for Plain {
+    const INSTANCE_SALT: u64 = u64::from_le_bytes(*b"COREINST");
+    const SNAPSHOT_SALT: u64 = u64::from_le_bytes(*b"CORESNAP");
+    fn token<M: Model>() -> String {
+        crate::guid::token::<M>("core")
+    }
 }
 
-const SNAPSHOT_SALT: u64 = u64::from_le_bytes(*b"FMI2SNAP");
-const INSTANCE_SALT: u64 = u64::from_le_bytes(*b"FMI2INST");
 const SERIAL_MAGIC: u64 = u64::from_le_bytes(*b"FMI2SER2");
 
 /// FNV-1a (64 bit) of `bytes` from `seed`: the models' handle tags and the serialized
@@ -191,10 +141,9 @@ fn check_integers<M: Model>(values: &Values) -> Result<(), ModelError> {
     Ok(())
 }
 
-/// A saved FMU state (`fmi2FMUstate` points at one of these).
-#[derive(Clone)]
+/// A saved FMU state (the layer's FMU state handle points at one of these).
 #[repr(C)]
-pub struct Snapshot<M: Model> {
+pub struct Snapshot<M: Model, V: Version = Plain> {
     magic: u64,
     state: State,
     time: f64,
@@ -202,12 +151,13 @@ pub struct Snapshot<M: Model> {
     stop_time: Option<f64>,
     values: Values,
     model: M,
+    version: PhantomData<V>,
 }
 
-impl<M: Model> Snapshot<M> {
-    /// This model's tag, from its model identifier: a state of another model (another FMU
-    /// in the same process) carries a different one.
-    pub const MAGIC: u64 = fnv1a(M::INFO.model_identifier.as_bytes(), SNAPSHOT_SALT);
+impl<M: Model, V: Version> Snapshot<M, V> {
+    /// This model's tag, from its model identifier and the FMI version: a state of another
+    /// model (another FMU in the same process) carries a different one.
+    pub const MAGIC: u64 = fnv1a(M::INFO.model_identifier.as_bytes(), V::SNAPSHOT_SALT);
 
     /// Whether `p` is a state of this model, reading only its tag.
     ///
@@ -225,7 +175,7 @@ impl<M: Model> Snapshot<M> {
 }
 
 #[repr(C)]
-pub struct Instance<M: Model> {
+pub struct Instance<M: Model, V: Version = Plain> {
     magic: u64,
     pub logger: Logger,
     pub state: State,
@@ -241,39 +191,37 @@ pub struct Instance<M: Model> {
     real_parameters: Vec<usize>,
     /// In Initialization Mode, the model initialised from the values set so far, and its
     /// values (outputs and calculated parameters), which the getters serve; a setter
-    /// clears it, and `fmi2ExitInitializationMode` takes it over.
+    /// clears it, and leaving Initialization Mode takes it over.
     preview: Option<Box<(M, Values)>>,
+    version: PhantomData<V>,
 }
 
-impl<M: Model> Instance<M> {
-    /// `fmi2Instantiate` after the pointer arguments were read: checks the type and GUID.
+impl<M: Model, V: Version> Instance<M, V> {
+    /// Instantiation after the layer read the pointer arguments (`function` names the
+    /// call in messages, `token_name` the argument): checks the token, reads the start
+    /// values and `resources/parameters.toml`.
     pub fn new(
+        function: &'static str,
         logger: Logger,
-        co_simulation: bool,
-        guid_given: &str,
+        token_name: &str,
+        token_given: &str,
         resources: Option<PathBuf>,
     ) -> Result<Self, String> {
-        if !co_simulation {
+        let expected = V::token::<M>();
+        if token_given != expected {
             return Err(format!(
-                "fmi2Instantiate: {} supports Co-Simulation only (fmuType must be fmi2CoSimulation)",
-                M::INFO.model_identifier
-            ));
-        }
-        let expected = guid::<M>();
-        if guid_given != expected {
-            return Err(format!(
-                "fmi2Instantiate: GUID '{guid_given}' does not match this binary's '{expected}' \
+                "{function}: {token_name} '{token_given}' does not match this binary's '{expected}' \
                  (modelDescription.xml and binary from different builds?)"
             ));
         }
         if let Some(dir) = resources.as_deref().filter(|d| !d.is_dir()) {
             logger.warning(&format!(
-                "fmi2Instantiate: the resource location {} is not a folder: no {} is read, the declared defaults apply",
+                "{function}: the resource location {} is not a folder: no {} is read, the declared defaults apply",
                 dir.display(),
                 crate::params_file::FILE_NAME
             ));
         }
-        let values = Self::start_values(resources.as_deref())?;
+        let values = Self::start_values(function, resources.as_deref())?;
         Ok(Instance {
             magic: Self::MAGIC,
             logger,
@@ -287,12 +235,24 @@ impl<M: Model> Instance<M> {
             real_inputs: indices::<M>(crate::Causality::Input),
             real_parameters: indices::<M>(crate::Causality::Parameter),
             preview: None,
+            version: PhantomData,
         })
+    }
+
+    /// An instance for the layer's probes and for tests: no logger, no resources.
+    pub fn plain() -> Result<Self, String> {
+        Self::new(
+            "instantiate",
+            Logger::silent(),
+            "token",
+            &V::token::<M>(),
+            None,
+        )
     }
 
     /// This model's tag, from its model identifier: an instance of another model (another
     /// FMU in the same process) carries a different one.
-    pub const MAGIC: u64 = fnv1a(M::INFO.model_identifier.as_bytes(), INSTANCE_SALT);
+    pub const MAGIC: u64 = fnv1a(M::INFO.model_identifier.as_bytes(), V::INSTANCE_SALT);
 
     /// Whether `c` is a live instance of this model, reading only its tag.
     ///
@@ -309,14 +269,14 @@ impl<M: Model> Instance<M> {
     }
 
     /// The declared start values, replaced by `resources/parameters.toml` where present.
-    fn start_values(resources: Option<&std::path::Path>) -> Result<Values, String> {
+    fn start_values(function: &str, resources: Option<&std::path::Path>) -> Result<Values, String> {
         let mut values = Values::from_start(M::reals(), M::integers(), M::booleans());
         crate::params_file::apply_from_resources(
             resources,
             [M::reals(), M::integers(), M::booleans()],
             &mut values,
         )
-        .map_err(|e| format!("fmi2Instantiate: {e}"))?;
+        .map_err(|e| format!("{function}: {e}"))?;
         Ok(values)
     }
 
@@ -330,19 +290,6 @@ impl<M: Model> Instance<M> {
         self.time
     }
 
-    /// Checks the call sequence for `function`.
-    #[inline(always)]
-    pub fn enter(&self, function: &'static str) -> Result<(), CallError> {
-        if allowed(function) & (self.state as u32) != 0 {
-            Ok(())
-        } else {
-            Err(CallError::IllegalState {
-                function,
-                state: self.state.name(),
-            })
-        }
-    }
-
     /// What to do after an error: a model error that cannot be recovered moves to `Error`.
     pub fn on_error(&mut self, e: &CallError) {
         if let CallError::Model { error, .. } = e {
@@ -352,23 +299,23 @@ impl<M: Model> Instance<M> {
         }
     }
 
+    /// The experiment's start and stop time (`F` names the layer's call in messages).
     pub fn setup_experiment(
         &mut self,
+        function: &'static str,
         start_time: f64,
         stop_time: Option<f64>,
     ) -> Result<(), CallError> {
-        const F: &str = "fmi2SetupExperiment";
-        self.enter(F)?;
         if !start_time.is_finite() {
             return Err(invalid(
-                F,
+                function,
                 format!("startTime = {start_time} is not finite"),
             ));
         }
         if let Some(stop) = stop_time {
             if stop.is_nan() || stop < start_time {
                 return Err(invalid(
-                    F,
+                    function,
                     format!("stopTime = {stop} is before startTime = {start_time}"),
                 ));
             }
@@ -379,24 +326,22 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    pub fn enter_initialization_mode(&mut self) -> Result<(), CallError> {
-        self.enter("fmi2EnterInitializationMode")?;
+    pub fn enter_initialization_mode(&mut self) {
         self.state = State::InitializationMode;
-        Ok(())
     }
 
-    pub fn exit_initialization_mode(&mut self) -> Result<(), CallError> {
-        const F: &str = "fmi2ExitInitializationMode";
-        self.enter(F)?;
+    /// Initialises the model from the values set (or takes over the preview the getters
+    /// computed) and moves to [`State::Stepping`].
+    pub fn exit_initialization_mode(&mut self, function: &'static str) -> Result<(), CallError> {
         let (model, values) = match self.preview.take() {
             Some(p) => *p,
             None => self
-                .initialized(F)
-                .map_err(|error| CallError::Model { function: F, error })?,
+                .initialized(function)
+                .map_err(|error| CallError::Model { function, error })?,
         };
         self.model = model;
         self.values = values;
-        self.state = State::StepComplete;
+        self.state = State::Stepping;
         Ok(())
     }
 
@@ -417,20 +362,14 @@ impl<M: Model> Instance<M> {
         Ok((model, values))
     }
 
-    pub fn terminate(&mut self) -> Result<(), CallError> {
-        self.enter("fmi2Terminate")?;
+    pub fn terminate(&mut self) {
         self.state = State::Terminated;
-        Ok(())
     }
 
-    pub fn reset(&mut self) -> Result<(), CallError> {
-        self.enter("fmi2Reset")?;
-        let values = Self::start_values(self.resources.as_deref()).map_err(|message| {
-            CallError::Invalid {
-                function: "fmi2Reset",
-                message,
-            }
-        })?;
+    /// Back to the state after instantiation, with the start values read again.
+    pub fn reset(&mut self, function: &'static str) -> Result<(), CallError> {
+        let values = Self::start_values(function, self.resources.as_deref())
+            .map_err(|message| CallError::Invalid { function, message })?;
         self.state = State::Instantiated;
         self.time = 0.0;
         self.start_time = 0.0;
@@ -461,7 +400,7 @@ impl<M: Model> Instance<M> {
 
     /// Reads values of one type into `put(k, value)`; all references are checked before
     /// anything is written. A non-finite real is an error naming it (a model never hands
-    /// one out with `fmi2OK`).
+    /// one out with an OK status).
     pub fn get<T: Copy + crate::variables::Finite>(
         &mut self,
         function: &'static str,
@@ -470,7 +409,6 @@ impl<M: Model> Instance<M> {
         mut put: impl FnMut(usize, T),
         column: impl Fn(&Values) -> &[T],
     ) -> Result<(), CallError> {
-        self.enter(function)?;
         for &vr in vrs {
             Self::lookup(function, kind, vr)?;
         }
@@ -524,8 +462,7 @@ impl<M: Model> Instance<M> {
         value: impl Fn(usize) -> T,
         column: impl Fn(&mut Values) -> &mut [T],
     ) -> Result<(), CallError> {
-        self.enter(function)?;
-        let phase = if self.state == State::StepComplete {
+        let phase = if self.state == State::Stepping {
             SetPhase::Running
         } else {
             SetPhase::BeforeInitialization
@@ -553,15 +490,15 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    /// `fmi2SetReal` of one value.
+    /// One real value set (the probes' and tests' typed access, without a C boundary).
     pub fn set_real(&mut self, vr: u32, x: f64) -> Result<(), CallError> {
-        self.set("fmi2SetReal", Kind::Real, &[vr], |_| x, |v| &mut v.reals)
+        self.set("set_real", Kind::Real, &[vr], |_| x, |v| &mut v.reals)
     }
 
-    /// `fmi2SetInteger` of one value.
+    /// One integer value set.
     pub fn set_integer(&mut self, vr: u32, x: i32) -> Result<(), CallError> {
         self.set(
-            "fmi2SetInteger",
+            "set_integer",
             Kind::Integer,
             &[vr],
             |_| x,
@@ -569,10 +506,10 @@ impl<M: Model> Instance<M> {
         )
     }
 
-    /// `fmi2SetBoolean` of one value.
+    /// One boolean value set.
     pub fn set_boolean(&mut self, vr: u32, x: bool) -> Result<(), CallError> {
         self.set(
-            "fmi2SetBoolean",
+            "set_boolean",
             Kind::Boolean,
             &[vr],
             |_| x,
@@ -580,11 +517,11 @@ impl<M: Model> Instance<M> {
         )
     }
 
-    /// `fmi2GetReal` of the values `vrs`.
+    /// The real values `vrs`.
     pub fn get_reals(&mut self, vrs: &[u32]) -> Result<Vec<f64>, CallError> {
         let mut out = vec![0.0; vrs.len()];
         self.get(
-            "fmi2GetReal",
+            "get_reals",
             Kind::Real,
             vrs,
             |k, x| out[k] = x,
@@ -593,11 +530,11 @@ impl<M: Model> Instance<M> {
         Ok(out)
     }
 
-    /// `fmi2GetInteger` of one value.
+    /// One integer value.
     pub fn get_integer(&mut self, vr: u32) -> Result<i32, CallError> {
         let mut out = 0;
         self.get(
-            "fmi2GetInteger",
+            "get_integer",
             Kind::Integer,
             &[vr],
             |_, x| out = x,
@@ -606,11 +543,11 @@ impl<M: Model> Instance<M> {
         Ok(out)
     }
 
-    /// `fmi2GetBoolean` of one value.
+    /// One boolean value.
     pub fn get_boolean(&mut self, vr: u32) -> Result<bool, CallError> {
         let mut out = false;
         self.get(
-            "fmi2GetBoolean",
+            "get_boolean",
             Kind::Boolean,
             &[vr],
             |_, x| out = x,
@@ -625,19 +562,23 @@ impl<M: Model> Instance<M> {
             .map_err(|error| CallError::Model { function, error })
     }
 
-    pub fn do_step(&mut self, current: f64, h: f64) -> Result<(), CallError> {
-        const F: &str = "fmi2DoStep";
-        self.enter(F)?;
+    /// One communication step from `current` (which must be the instance's time) by `h`.
+    pub fn do_step(
+        &mut self,
+        function: &'static str,
+        current: f64,
+        h: f64,
+    ) -> Result<(), CallError> {
         if h.is_nan() || h <= 0.0 || h.is_infinite() {
             return Err(invalid(
-                F,
+                function,
                 format!("communicationStepSize = {h} must be finite and > 0"),
             ));
         }
         let tol = 1e-9 * self.time.abs().max(1.0);
         if !current.is_finite() || (current - self.time).abs() > tol {
             return Err(invalid(
-                F,
+                function,
                 format!(
                     "currentCommunicationPoint = {current} does not match the FMU's time {} \
                      (steps must follow each other without gaps)",
@@ -648,12 +589,12 @@ impl<M: Model> Instance<M> {
         if let Some(stop) = self.stop_time {
             if current + h > stop + tol {
                 return Err(invalid(
-                    F,
+                    function,
                     format!("step to {} goes beyond stopTime = {stop}", current + h),
                 ));
             }
         }
-        self.check_finite(F, &self.real_inputs)?;
+        self.check_finite(function, &self.real_inputs)?;
         let ctx = Context {
             log: &self.logger,
             resources: self.resources.as_deref(),
@@ -663,23 +604,24 @@ impl<M: Model> Instance<M> {
                 self.time = current + h;
                 Ok(())
             }
-            Err(error) => Err(CallError::Model { function: F, error }),
+            Err(error) => Err(CallError::Model { function, error }),
         }
     }
 
-    pub fn snapshot(&self) -> Snapshot<M> {
+    pub fn snapshot(&self) -> Snapshot<M, V> {
         Snapshot {
-            magic: Snapshot::<M>::MAGIC,
+            magic: Snapshot::<M, V>::MAGIC,
             state: self.state,
             time: self.time,
             start_time: self.start_time,
             stop_time: self.stop_time,
             values: self.values.clone(),
             model: self.model.clone(),
+            version: PhantomData,
         }
     }
 
-    pub fn restore(&mut self, s: &Snapshot<M>) {
+    pub fn restore(&mut self, s: &Snapshot<M, V>) {
         self.state = s.state;
         self.time = s.time;
         self.start_time = s.start_time;
@@ -690,10 +632,10 @@ impl<M: Model> Instance<M> {
     }
 
     /// Serializes a snapshot to bytes.
-    pub fn serialize(s: &Snapshot<M>) -> Vec<u8> {
+    pub fn serialize(s: &Snapshot<M, V>) -> Vec<u8> {
         let mut w = StateWriter::default();
         w.u64(SERIAL_MAGIC);
-        w.bytes(guid::<M>().as_bytes());
+        w.bytes(V::token::<M>().as_bytes());
         w.u64(s.state as u64);
         w.f64(s.time);
         w.f64(s.start_time);
@@ -710,7 +652,7 @@ impl<M: Model> Instance<M> {
     }
 
     /// Reads bytes written by [`Instance::serialize`] of the same model.
-    pub fn deserialize(bytes: &[u8]) -> Result<Snapshot<M>, StateError> {
+    pub fn deserialize(bytes: &[u8]) -> Result<Snapshot<M, V>, StateError> {
         let Some(split) = bytes.len().checked_sub(8) else {
             return Err(StateError::Truncated {
                 offset: 0,
@@ -730,7 +672,7 @@ impl<M: Model> Instance<M> {
                 "not a serialized FMU state of this exporter".into(),
             ));
         }
-        let expected = guid::<M>();
+        let expected = V::token::<M>();
         let found = String::from_utf8_lossy(r.bytes()?).into_owned();
         if found != expected {
             return Err(StateError::WrongModel { expected, found });
@@ -795,17 +737,19 @@ impl<M: Model> Instance<M> {
             }
         }
         Ok(Snapshot {
-            magic: Snapshot::<M>::MAGIC,
+            magic: Snapshot::<M, V>::MAGIC,
             state,
             time,
             start_time,
             stop_time: (!stop.is_nan()).then_some(stop),
             values,
             model,
+            version: PhantomData,
         })
     }
 
-    /// `fmi2GetRealStatus(fmi2LastSuccessfulTime)`.
+    /// The time of the last completed step (FMI 2.0's `fmi2LastSuccessfulTime`, FMI 3.0's
+    /// `lastSuccessfulTime`).
     pub fn last_successful_time(&self) -> f64 {
         self.time
     }

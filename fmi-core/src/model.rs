@@ -33,7 +33,7 @@ pub struct Context<'a> {
     pub resources: Option<&'a Path>,
 }
 
-/// A model that the export layer turns into an FMI 2.0 Co-Simulation FMU.
+/// A model that the export layers turn into FMI 2.0 and FMI 3.0 Co-Simulation FMUs.
 pub trait Model: Clone + Send + 'static {
     const INFO: ModelInfo;
 
@@ -41,10 +41,10 @@ pub trait Model: Clone + Send + 'static {
     fn integers() -> &'static [Variable];
     fn booleans() -> &'static [Variable];
 
-    /// A new, not yet initialised model (state before `fmi2ExitInitializationMode`).
+    /// A new, not yet initialised model (state before Initialization Mode ends).
     fn new() -> Self;
 
-    /// `fmi2ExitInitializationMode`: check every parameter (an error names the first
+    /// Leaving Initialization Mode: check every parameter (an error names the first
     /// invalid one), set up the state at `start_time`, and write the outputs into `values`.
     fn initialize(
         &mut self,
@@ -53,7 +53,7 @@ pub trait Model: Clone + Send + 'static {
         ctx: &Context,
     ) -> Result<(), ModelError>;
 
-    /// `fmi2DoStep`: advance from `t` to `t + h` with the inputs in `values`, then write the
+    /// A communication step: advance from `t` to `t + h` with the inputs in `values`, then write the
     /// outputs into `values`. An `Input` error must leave the model unchanged.
     fn do_step(
         &mut self,
@@ -79,6 +79,15 @@ pub trait Model: Clone + Send + 'static {
 
     /// Reads what [`Model::save`] wrote; `values` are already restored.
     fn load(&mut self, r: &mut StateReader, values: &Values) -> Result<(), StateError>;
+}
+
+/// All variables in ModelVariables order (reals, then integers, then booleans) with their
+/// index in their type's table.
+pub fn all_variables<M: Model>() -> Vec<(u32, &'static Variable)> {
+    [M::reals(), M::integers(), M::booleans()]
+        .into_iter()
+        .flat_map(|t| t.iter().enumerate().map(|(i, v)| (i as u32, v)))
+        .collect()
 }
 
 /// Internal steps one communication step may take at most: a step stays bounded in time

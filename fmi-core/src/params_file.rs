@@ -1,7 +1,7 @@
 //! Parameter sets from `resources/parameters.toml`: a flat TOML table of `name = value`
 //! lines (numbers, integers, `true`/`false`, `#` comments). At instantiation (and reset) the
 //! file's values replace the modelDescription start values; values set afterwards through
-//! `fmi2SetReal`/`Integer`/`Boolean` win over the file.
+//! values set by the importer win over the file.
 
 use crate::variables::{Causality, Kind, Values, Variable};
 use std::path::Path;

@@ -1,9 +1,9 @@
 //! `documentation/index.html`: the model's own equation sheet (an HTML fragment) followed by
 //! tables of every variable, generated from the same declarations as the model description.
 
-use crate::model::Model;
+use crate::instance::Version;
+use crate::model::{Model, all_variables};
 use crate::variables::{Causality, Start, Variable};
-use crate::xml::all_variables;
 
 fn esc(s: &str) -> String {
     s.replace('&', "&amp;")
@@ -20,15 +20,16 @@ fn start_text(v: &Variable) -> String {
     }
 }
 
-fn table(out: &mut String, title: &str, vars: &[(u32, &Variable)]) {
+fn table<V: Version>(out: &mut String, title: &str, vars: &[(u32, &Variable)]) {
     out.push_str(&format!(
         "<h2>{title}</h2>\n<table>\n<tr><th>name</th><th>type</th><th>value reference</th><th>default / start</th><th>unit</th><th>display unit</th><th>description (unit, sign, source)</th></tr>\n"
     ));
-    for (vr, v) in vars {
+    for &(index, v) in vars {
+        let vr = V::value_reference(v.kind, index);
         out.push_str(&format!(
             "<tr><td><code>{}</code></td><td>{}</td><td>{vr}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
             esc(v.name),
-            v.kind.as_str(),
+            V::type_name(v.kind),
             start_text(v),
             esc(v.unit.unwrap_or("")),
             esc(v.display_unit.unwrap_or("")),
@@ -38,8 +39,8 @@ fn table(out: &mut String, title: &str, vars: &[(u32, &Variable)]) {
     out.push_str("</table>\n");
 }
 
-/// The whole page.
-pub fn documentation_html<M: Model>(equations_fragment: &str) -> String {
+/// The whole page, with the value references and type names of FMI version `V`.
+pub fn documentation_html<M: Model, V: Version>(equations_fragment: &str) -> String {
     let info = &M::INFO;
     let vars = all_variables::<M>();
     let pick = |c: Causality| -> Vec<(u32, &Variable)> {
@@ -57,14 +58,14 @@ pub fn documentation_html<M: Model>(equations_fragment: &str) -> String {
         desc = esc(info.description)
     );
     out.push_str(equations_fragment);
-    table(&mut out, "Parameters", &pick(Causality::Parameter));
-    table(
+    table::<V>(&mut out, "Parameters", &pick(Causality::Parameter));
+    table::<V>(
         &mut out,
         "Calculated parameters",
         &pick(Causality::CalculatedParameter),
     );
-    table(&mut out, "Inputs", &pick(Causality::Input));
-    table(&mut out, "Outputs", &pick(Causality::Output));
+    table::<V>(&mut out, "Inputs", &pick(Causality::Input));
+    table::<V>(&mut out, "Outputs", &pick(Causality::Output));
     out.push_str("<p>Source tags: [P] the paper; [S] read in a published source; [M] commonly quoted, not re-checked; [E] engineering estimate or derived value.</p>\n</body>\n</html>\n");
     out
 }

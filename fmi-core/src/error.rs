@@ -17,14 +17,14 @@ pub fn show(x: f64) -> String {
 /// What a model reports to the export layer. Every variant names its culprit.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum ModelError {
-    /// A parameter outside its physical range, found at `fmi2ExitInitializationMode`.
+    /// A parameter outside its physical range, found when Initialization Mode ends.
     #[error("parameter '{name}' = {value} is invalid: expected {expected}")]
     Parameter {
         name: &'static str,
         value: String,
         expected: String,
     },
-    /// A non-finite or out-of-range input found at `fmi2DoStep`; nothing was stepped.
+    /// A non-finite or out-of-range input found at a step; nothing was stepped.
     #[error("input '{name}' = {value} is invalid: expected {expected}")]
     Input {
         name: &'static str,

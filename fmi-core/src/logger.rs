@@ -1,8 +1,6 @@
-//! Logging through the importer's callback, with log categories and `%` escaped (importers
-//! such as FMPy treat the message as a printf format).
-
-use crate::types::*;
-use std::ffi::CString;
+//! Logging through the importer's callback, with log categories. The FMI layers hand the
+//! logger a [`Sink`] that calls their importer's C callback (and escapes `%` there where the
+//! standard's callback is printf-like); the logger itself knows no FMI version.
 
 /// The log categories every FMU of this project declares, in modelDescription order.
 pub static LOG_CATEGORIES: &[(&str, &str)] = &[
@@ -21,36 +19,40 @@ pub const CAT_ERROR: usize = 0;
 pub const CAT_WARNING: usize = 1;
 pub const CAT_CALLS: usize = 2;
 
+/// The status of a logged message, as every FMI version has it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Status {
+    Ok,
+    Warning,
+    Error,
+}
+
+/// Where messages go: the layer's call of its importer's callback with the status, the
+/// category name and the message.
+pub type Sink = Box<dyn Fn(Status, &str, &str) + Send>;
+
 /// The importer's logger bound to one instance.
 pub struct Logger {
-    callback: Option<fmi2CallbackLogger>,
-    environment: fmi2ComponentEnvironment,
-    instance_name: CString,
+    sink: Option<Sink>,
     logging_on: bool,
     enabled: [bool; 3],
 }
 
-// SAFETY: the environment pointer is only handed back to the importer's own callback, which
-// the standard requires to be callable from any thread the instance is driven from.
-unsafe impl Send for Logger {}
-
 impl Logger {
-    pub fn new(
-        callback: Option<fmi2CallbackLogger>,
-        environment: fmi2ComponentEnvironment,
-        instance_name: &str,
-        logging_on: bool,
-    ) -> Self {
+    pub fn new(sink: Option<Sink>, logging_on: bool) -> Self {
         Logger {
-            callback,
-            environment,
-            instance_name: CString::new(instance_name.replace('\0', "")).unwrap_or_default(),
+            sink,
             logging_on,
             enabled: [true; 3],
         }
     }
 
-    /// `fmi2SetDebugLogging`: switches logging on or off, for the named categories or all.
+    /// A logger that discards everything (the layer's own probes).
+    pub fn silent() -> Self {
+        Logger::new(None, false)
+    }
+
+    /// The importer's debug-logging call: switches logging on or off, for the named categories or all.
     pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Result<(), String> {
         if categories.is_empty() {
             self.logging_on = on;
@@ -82,37 +84,23 @@ impl Logger {
         category == CAT_ERROR || (self.logging_on && self.enabled[category])
     }
 
-    pub fn log(&self, status: fmi2Status, category: usize, message: &str) {
-        if !self.enabled(category) {
-            return;
+    pub fn log(&self, status: Status, category: usize, message: &str) {
+        if let Some(sink) = self.sink.as_ref().filter(|_| self.enabled(category)) {
+            sink(status, LOG_CATEGORIES[category].0, message);
         }
-        let Some(cb) = self.callback else { return };
-        let msg = CString::new(message.replace('%', "%%").replace('\0', "")).unwrap_or_default();
-        let cat = CString::new(LOG_CATEGORIES[category].0).unwrap_or_default();
-        // SAFETY: all strings are valid NUL-terminated C strings that outlive the call; the
-        // message has no format directives left, so no variadic arguments are read.
-        unsafe {
-            cb(
-                self.environment,
-                self.instance_name.as_ptr(),
-                status,
-                cat.as_ptr(),
-                msg.as_ptr(),
-            )
-        };
     }
 
     pub fn error(&self, message: &str) {
-        self.log(fmi2Error, CAT_ERROR, message);
+        self.log(Status::Error, CAT_ERROR, message);
     }
 
     pub fn warning(&self, message: &str) {
-        self.log(fmi2Warning, CAT_WARNING, message);
+        self.log(Status::Warning, CAT_WARNING, message);
     }
 
     pub fn call(&self, message: impl FnOnce() -> String) {
         if self.enabled(CAT_CALLS) {
-            self.log(fmi2OK, CAT_CALLS, &message());
+            self.log(Status::Ok, CAT_CALLS, &message());
         }
     }
 }

@@ -3,7 +3,7 @@
 //! it are its dependents. Nothing is typed by hand, so the declaration follows the model.
 //!
 //! - **Outputs** (at communication points): each input is set between two steps without a
-//!   `fmi2DoStep`, and the outputs read again. An output that moves depends directly on it.
+//!   a step, and the outputs read again. An output that moves depends directly on it.
 //! - **InitialUnknowns** (in Initialization Mode, where the layer serves the initial values):
 //!   each input and each exact parameter is moved, and the outputs and calculated parameters
 //!   read again.
@@ -18,15 +18,13 @@
 //! as moving every unknown, so an unknown is declared independent of a known only when
 //! every admissible probe left it bit for bit unchanged.
 
-use crate::guid::guid;
 use crate::instance::Instance;
-use crate::logger::Logger;
-use crate::model::Model;
+use crate::model::{Model, all_variables};
 use crate::variables::{Causality, Initial, Kind, Variable};
-use crate::xml::all_variables;
 
-/// One unknown of ModelStructure and the knowns it depends on (1-based ModelVariables
-/// indices, ascending).
+/// One unknown of ModelStructure and the knowns it depends on, as 1-based positions in
+/// [`all_variables`] (ascending): FMI 2.0 writes them as they are, FMI 3.0 as value
+/// references.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Unknown {
     pub index: usize,
@@ -225,16 +223,16 @@ pub fn derive<M: Model>() -> Result<Structure, String> {
         .collect();
     for combination in &combinations {
         for generic in [false, true] {
-            let logger = Logger::new(None, std::ptr::null_mut(), "structure", false);
-            let mut i = Instance::<M>::new(logger, true, &guid::<M>(), None)?;
+            let mut i = Probe::<M>::plain()?;
             for (&m, &x) in modes.iter().zip(combination) {
                 write(&mut i, x, vars[m].0)?;
             }
             for &(k, y) in generic_point.iter().filter(|_| generic) {
                 write(&mut i, y, vars[k].0)?;
             }
-            i.setup_experiment(de.start_time, None).map_err(e)?;
-            i.enter_initialization_mode().map_err(e)?;
+            i.setup_experiment("probe", de.start_time, None)
+                .map_err(e)?;
+            i.enter_initialization_mode();
             // A point the model refuses (a mode that needs other parameters) is not probed.
             let refused = initial_unknowns
                 .first()
@@ -246,8 +244,8 @@ pub fn derive<M: Model>() -> Result<Structure, String> {
                 &mut initial,
                 moved_by(&mut i, &vars, &initial_knowns, &initial_unknowns)?,
             );
-            if i.exit_initialization_mode().is_ok()
-                && i.do_step(de.start_time, de.step_size).is_ok()
+            if i.exit_initialization_mode("probe").is_ok()
+                && i.do_step("probe", de.start_time, de.step_size).is_ok()
             {
                 union(&mut direct, moved_by(&mut i, &vars, &inputs, &outputs)?);
             }

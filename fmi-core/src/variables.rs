@@ -119,7 +119,7 @@ impl Variable {
         v
     }
 
-    /// A real parameter computed from the others at `fmi2ExitInitializationMode`.
+    /// A real parameter computed from the others when Initialization Mode ends.
     pub const fn calculated_parameter(
         name: &'static str,
         unit: &'static str,
@@ -225,7 +225,7 @@ impl Finite for bool {
     }
 }
 
-/// When a setter is called: before `fmi2ExitInitializationMode` or between steps.
+/// When a setter is called: before Initialization Mode ends or between steps.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum SetPhase {
     BeforeInitialization,
@@ -310,12 +310,12 @@ impl Values {
     }
 }
 
-/// Declares the variables of one FMI type once: an enum whose discriminant is the value
-/// reference, the table of [`Variable`]s in the same order, and indexing of
+/// Declares the variables of one FMI type once: an enum whose discriminant is the index in
+/// the type's table (the FMI 2.0 value reference; the layers map it), the table of [`Variable`]s in the same order, and indexing of
 /// [`Values`] by the enum.
 ///
 /// ```text
-/// fmi2::variable_table! { real: pub enum R, pub static REALS {
+/// fmi_core::variable_table! { real: pub enum R, pub static REALS {
 ///     Rs => Variable::parameter("Rs", 0.12, "Ohm", "stator resistance [E]"),
 /// } }
 /// ```

@@ -1,6 +1,7 @@
-//! The GUID is derived from the model's interface (identifier and every variable's name,
-//! type, value reference, causality, variability and unit), so it changes exactly when the
-//! interface does and is never typed by hand.
+//! The GUID (FMI 2.0) or instantiation token (FMI 3.0) is derived from the model's interface
+//! (the FMI version, identifier and every variable's name, type, value reference, causality,
+//! variability and unit), so it changes exactly when the interface does and is never typed
+//! by hand; the two versions' FMUs of one model carry different tokens.
 
 use crate::model::Model;
 use crate::variables::Variable;
@@ -11,8 +12,12 @@ fn fnv1a(seed: u64, data: &[u8]) -> u64 {
     })
 }
 
-fn interface_text<M: Model>() -> String {
-    let mut s = format!("fmi2;{};{};", M::INFO.model_name, M::INFO.model_identifier);
+fn interface_text<M: Model>(version: &str) -> String {
+    let mut s = format!(
+        "{version};{};{};",
+        M::INFO.model_name,
+        M::INFO.model_identifier
+    );
     let tables: [&[Variable]; 3] = [M::reals(), M::integers(), M::booleans()];
     for table in tables {
         for (vr, v) in table.iter().enumerate() {
@@ -30,9 +35,15 @@ fn interface_text<M: Model>() -> String {
     s
 }
 
-/// The model's GUID in the usual `{8-4-4-4-12}` form.
+/// The model's FMI 2.0 GUID.
 pub fn guid<M: Model>() -> String {
-    let text = interface_text::<M>();
+    token::<M>("fmi2")
+}
+
+/// The model's token for the interface of `version` ("fmi2", "fmi3"), in the usual
+/// `{8-4-4-4-12}` form.
+pub fn token<M: Model>(version: &str) -> String {
+    let text = interface_text::<M>(version);
     let a = fnv1a(0xcbf2_9ce4_8422_2325, text.as_bytes());
     let b = fnv1a(0x6c62_272e_07bb_0142, text.as_bytes());
     format!(
