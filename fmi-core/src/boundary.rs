@@ -132,7 +132,7 @@ fn too_many(function: &'static str, n: usize) -> CallError {
     }
 }
 
-/// A mutable slice from an importer's pointer and count, as [`slice`].
+/// A mutable slice from an importer's pointer and count, as [`slice()`].
 ///
 /// # Safety
 /// A non-null `p` points at `n` valid elements that nothing else aliases.
