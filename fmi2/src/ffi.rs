@@ -6,9 +6,9 @@
 
 use crate::calls::Call;
 use crate::types::*;
-use fmi_core::boundary::{self, Calls, guarded, slice, slice_mut, string};
+use fmi_core::boundary::{self, guarded, slice, slice_mut, states, string};
 use fmi_core::error::CallError;
-use fmi_core::instance::{Instance, Snapshot, Version};
+use fmi_core::instance::{Instance, Version};
 use fmi_core::logger::{Logger, Sink, Status};
 use fmi_core::model::Model;
 use fmi_core::variables::Kind;
@@ -28,7 +28,6 @@ impl Version for Fmi2 {
 
 /// An FMI 2.0 instance of model `M`.
 pub type Inst<M> = Instance<M, Fmi2>;
-type Snap<M> = Snapshot<M, Fmi2>;
 
 /// Runs `f` on the instance behind `c` for `call` (see [`boundary::with_instance`]).
 unsafe fn with_instance<M: Model>(
@@ -272,25 +271,8 @@ pub unsafe fn instantiate<M: Model>(
 /// # Safety
 /// `c` must come from `fmi2Instantiate` of the same model and not be freed yet.
 pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
-    if c.is_null() {
-        return;
-    }
-    let _ = guarded(|| {
-        // SAFETY: see `with_instance`: only the tag is read until it proves to be ours.
-        if !unsafe { Inst::<M>::is_ours(c) } {
-            return;
-        }
-        // SAFETY: our tag, see `with_instance`.
-        let inst = unsafe { &mut *(c as *mut Inst<M>) };
-        if let Err(e) = Call::FreeInstance.check(inst.state) {
-            inst.logger.error(&e.to_string());
-            return;
-        }
-        inst.logger.call(|| "fmi2FreeInstance()".into());
-        inst.retire();
-        // SAFETY: the box was created by `instantiate`.
-        drop(unsafe { Box::from_raw(c as *mut Inst<M>) });
-    });
+    // SAFETY: contract of the caller.
+    unsafe { boundary::free_instance::<M, Fmi2, Call>(c, Call::FreeInstance) }
 }
 
 /// # Safety
@@ -302,25 +284,10 @@ pub unsafe fn set_debug_logging<M: Model>(
     categories: *const fmi2String,
 ) -> fmi2Status {
     const C: Call = Call::SetDebugLogging;
-    const F: &str = C.name();
     // SAFETY: contract of the caller.
     unsafe {
         with_instance::<M>(c, C, |inst| {
-            let cats = slice(categories, n, F, "categories")?;
-            let mut names = Vec::with_capacity(n);
-            for &p in cats {
-                names.push(string(p).ok_or(CallError::Null {
-                    function: F,
-                    argument: "categories[i]",
-                })?);
-            }
-            inst.logger
-                .set_debug_logging(on != 0, &names)
-                .map_err(|message| CallError::Invalid {
-                    function: F,
-                    message,
-                })?;
-            Ok(())
+            boundary::debug_logging(inst, C.name(), on != 0, categories, n)
         })
     }
 }
@@ -567,96 +534,26 @@ unsafe fn strings<M: Model>(c: fmi2Component, call: Call, vr: *const u32, n: usi
 /// FMI 2.0 contract.
 pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     const C: Call = Call::GetFMUstate;
-    const F: &str = C.name();
     // SAFETY: contract of the caller.
-    unsafe {
-        with_instance::<M>(c, C, |inst| {
-            if state.is_null() {
-                return Err(CallError::Null {
-                    function: F,
-                    argument: "FMUstate",
-                });
-            }
-            let snap = inst.snapshot();
-            store_snapshot(state, snap);
-            Ok(())
-        })
-    }
-}
-
-/// Puts `snap` into `*state`: over the snapshot there if it is one of ours (FMI 2.0 lets
-/// the importer pass a previous state to be overwritten), else into a new one.
-///
-/// # Safety
-/// `state` is non-null; `*state` is null or an FMU state of some FMU.
-unsafe fn store_snapshot<M: Model>(state: *mut fmi2FMUstate, snap: Snap<M>) {
-    // SAFETY: contract of the caller; only the tag is read until it proves to be ours.
-    unsafe {
-        if Snap::<M>::is_ours(*state) {
-            *(*state as *mut Snap<M>) = snap;
-        } else {
-            *state = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
-        }
-    }
-}
-
-unsafe fn snapshot_ref<'a, M: Model>(
-    function: &'static str,
-    state: fmi2FMUstate,
-) -> Result<&'a Snap<M>, CallError> {
-    if state.is_null() {
-        return Err(CallError::Null {
-            function,
-            argument: "FMUstate",
-        });
-    }
-    // SAFETY: an FMU state of any FMU points at readable memory; only the tag is read until
-    // it proves to be ours, then it was created by our fmi2GetFMUstate / DeSerializeFMUstate.
-    if unsafe { Snap::<M>::is_ours(state) } {
-        Ok(unsafe { &*(state as *const Snap<M>) })
-    } else {
-        Err(CallError::Invalid {
-            function,
-            message: format!(
-                "FMUstate was not created by this FMU ({}): a state of another FMU or a freed one",
-                M::INFO.model_identifier
-            ),
-        })
-    }
+    unsafe { with_instance::<M>(c, C, |inst| states::get(inst, C.name(), state)) }
 }
 
 /// # Safety
 /// FMI 2.0 contract.
 pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
     const C: Call = Call::SetFMUstate;
-    const F: &str = C.name();
     // SAFETY: contract of the caller.
-    unsafe {
-        with_instance::<M>(c, C, |inst| {
-            let s = snapshot_ref::<M>(F, state)?;
-            inst.restore(s);
-            Ok(())
-        })
-    }
+    unsafe { with_instance::<M>(c, C, |inst| states::set(inst, C.name(), state)) }
 }
 
 /// # Safety
 /// FMI 2.0 contract.
 pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     const C: Call = Call::FreeFMUstate;
-    const F: &str = C.name();
     // SAFETY: contract of the caller.
     unsafe {
-        with_instance::<M>(c, C, |_| {
-            if state.is_null() || (*state).is_null() {
-                return Ok(());
-            }
-            snapshot_ref::<M>(F, *state)?;
-            let mut snap = Box::from_raw(*state as *mut Snap<M>);
-            snap.retire();
-            drop(snap);
-            *state = std::ptr::null_mut();
-            Ok(())
+        with_instance::<M>(c, C, |_: &mut Inst<M>| {
+            states::free::<M, Fmi2>(C.name(), state)
         })
     }
 }
@@ -669,19 +566,10 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
     size: *mut usize,
 ) -> fmi2Status {
     const C: Call = Call::SerializedFMUstateSize;
-    const F: &str = C.name();
     // SAFETY: contract of the caller.
     unsafe {
-        with_instance::<M>(c, C, |_| {
-            let s = snapshot_ref::<M>(F, state)?;
-            if size.is_null() {
-                return Err(CallError::Null {
-                    function: F,
-                    argument: "size",
-                });
-            }
-            *size = Inst::<M>::serialize(s).len();
-            Ok(())
+        with_instance::<M>(c, C, |_: &mut Inst<M>| {
+            states::serialized_size::<M, Fmi2>(C.name(), state, size)
         })
     }
 }
@@ -695,24 +583,10 @@ pub unsafe fn serialize_fmu_state<M: Model>(
     size: usize,
 ) -> fmi2Status {
     const C: Call = Call::SerializeFMUstate;
-    const F: &str = C.name();
     // SAFETY: contract of the caller.
     unsafe {
-        with_instance::<M>(c, C, |_| {
-            let s = snapshot_ref::<M>(F, state)?;
-            let data = Inst::<M>::serialize(s);
-            if size < data.len() {
-                return Err(CallError::Invalid {
-                    function: F,
-                    message: format!(
-                        "buffer of {size} bytes is too small for {} bytes",
-                        data.len()
-                    ),
-                });
-            }
-            let out = slice_mut(bytes as *mut u8, data.len(), F, "serializedState")?;
-            out.copy_from_slice(&data);
-            Ok(())
+        with_instance::<M>(c, C, |_: &mut Inst<M>| {
+            states::serialize::<M, Fmi2>(C.name(), state, bytes.cast(), size)
         })
     }
 }
@@ -726,23 +600,10 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
     const C: Call = Call::DeSerializeFMUstate;
-    const F: &str = C.name();
     // SAFETY: contract of the caller.
     unsafe {
-        with_instance::<M>(c, C, |_| {
-            if state.is_null() {
-                return Err(CallError::Null {
-                    function: F,
-                    argument: "FMUstate",
-                });
-            }
-            let data = slice(bytes as *const u8, size, F, "serializedState")?;
-            let snap = Inst::<M>::deserialize(data).map_err(|e| CallError::Invalid {
-                function: F,
-                message: e.to_string(),
-            })?;
-            store_snapshot(state, snap);
-            Ok(())
+        with_instance::<M>(c, C, |_: &mut Inst<M>| {
+            states::deserialize::<M, Fmi2>(C.name(), bytes.cast(), size, state)
         })
     }
 }
@@ -751,14 +612,7 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
 /// the instance and call sequence, then return `fmi2Error` with the reason.
 unsafe fn unsupported<M: Model>(c: fmi2Component, call: Call, message: &'static str) -> fmi2Status {
     // SAFETY: contract of the caller.
-    unsafe {
-        with_instance::<M>(c, call, |_| {
-            Err(CallError::Unsupported {
-                function: call.name(),
-                message,
-            })
-        })
-    }
+    unsafe { with_instance::<M>(c, call, |_| boundary::unsupported(call.name(), message)) }
 }
 
 /// # Safety

@@ -25,4 +25,7 @@ pub use model::TractionMotor;
 /// The equation sheet, the fixed part of `documentation/index.html`.
 pub const EQUATIONS_HTML: &str = include_str!("../doc/equations.html");
 
+#[cfg(feature = "fmi2")]
 fmi2::export_fmu!(TractionMotor);
+#[cfg(feature = "fmi3")]
+fmi3::export_fmu!(TractionMotor);

@@ -1,5 +1,7 @@
-//! `fmu-pack`: writes an FMI 2.0 `.fmu` archive from the built shared libraries of each
-//! platform, the checked-in modelDescription.xml and the documentation page.
+//! `fmu-pack`: writes an FMI 2.0 or 3.0 `.fmu` archive from the built shared libraries of
+//! each platform, the checked-in modelDescription.xml and the documentation page. The
+//! platform folders are those of the model description's `fmiVersion` (`linux64`, `win64`
+//! for 2.0; `x86_64-linux`, `x86_64-windows` for 3.0).
 //!
 //! ```text
 //! fmu-pack --model-description modelDescription/TractionMotor.xml \
@@ -33,21 +35,27 @@ struct Args {
     output: PathBuf,
 }
 
-/// The FMI 2.0 platform folders and their library suffixes.
-const PLATFORMS: &[(&str, &str)] = &[
-    ("linux64", "so"),
-    ("linux32", "so"),
-    ("win64", "dll"),
-    ("win32", "dll"),
-    ("darwin64", "dylib"),
+/// The platform folders, the FMI version they belong to and their library suffixes.
+const PLATFORMS: &[(&str, &str, &str)] = &[
+    ("linux64", "2.0", "so"),
+    ("linux32", "2.0", "so"),
+    ("win64", "2.0", "dll"),
+    ("win32", "2.0", "dll"),
+    ("darwin64", "2.0", "dylib"),
+    ("x86_64-linux", "3.0", "so"),
+    ("aarch64-linux", "3.0", "so"),
+    ("x86_64-windows", "3.0", "dll"),
+    ("x86-windows", "3.0", "dll"),
+    ("x86_64-darwin", "3.0", "dylib"),
+    ("aarch64-darwin", "3.0", "dylib"),
 ];
 
 fn binary(spec: &str) -> Result<(String, PathBuf), String> {
     let (platform, path) = spec
         .split_once('=')
         .ok_or_else(|| format!("--binary {spec}: expected PLATFORM=PATH"))?;
-    if !PLATFORMS.iter().any(|(p, _)| *p == platform) {
-        let known: Vec<&str> = PLATFORMS.iter().map(|(p, _)| *p).collect();
+    if !PLATFORMS.iter().any(|(p, _, _)| *p == platform) {
+        let known: Vec<&str> = PLATFORMS.iter().map(|(p, _, _)| *p).collect();
         return Err(format!(
             "--binary {spec}: unknown platform '{platform}' (one of {})",
             known.join(", ")
@@ -139,6 +147,7 @@ fn pack(a: &Args) -> Result<(), String> {
             a.model_description.display()
         ));
     }
+    let version = fmi_version(&xml)?;
     if let Some(dir) = a.output.parent() {
         fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
     }
@@ -156,11 +165,15 @@ fn pack(a: &Args) -> Result<(), String> {
         ("documentation/index.html".into(), read(&a.documentation)?),
     ];
     for (platform, path) in &a.binaries {
-        let suffix = PLATFORMS
+        let (_, of, suffix) = PLATFORMS
             .iter()
-            .find(|(p, _)| p == platform)
-            .map(|(_, s)| *s)
+            .find(|(p, _, _)| p == platform)
             .expect("checked when parsed");
+        if *of != version {
+            return Err(format!(
+                "--binary {platform}: a platform folder of FMI {of}, but the model description is FMI {version}"
+            ));
+        }
         let name = format!("binaries/{platform}/{}.{suffix}", a.identifier);
         if entries.iter().any(|(n, _)| *n == name) {
             return Err(format!("two --binary for {platform}"));
@@ -196,6 +209,17 @@ fn pack(a: &Args) -> Result<(), String> {
     zip.finish().map_err(|e| format!("zip: {e}"))?;
     fs::rename(&tmp, &a.output).map_err(|e| format!("cannot write {}: {e}", a.output.display()))?;
     Ok(())
+}
+
+/// The `fmiVersion` of a model description, as `2.0` or `3.0`.
+fn fmi_version(xml: &[u8]) -> Result<&'static str, String> {
+    let text = String::from_utf8_lossy(xml);
+    ["2.0", "3.0"]
+        .into_iter()
+        .find(|v| text.contains(&format!("fmiVersion=\"{v}\"")))
+        .ok_or_else(|| {
+            "the model description declares neither fmiVersion=\"2.0\" nor \"3.0\"".into()
+        })
 }
 
 /// The files under `dir`, with their paths relative to it (`/`-separated), sorted so that
@@ -253,8 +277,8 @@ fn with_generation_date(xml: &[u8], date: &str) -> Result<Vec<u8>, String> {
 /// What `resources/README.txt` says.
 const RESOURCES_README: &str = "A file parameters.toml in this folder replaces the FMU's \
 declared parameter defaults at instantiation: flat `name = value` lines, with the names, \
-units and ranges of modelDescription.xml. Values set through fmi2SetReal / fmi2SetInteger \
-afterwards win over the file.\n";
+units and ranges of modelDescription.xml. Values the importer sets afterwards (fmi2SetReal, \
+fmi3SetFloat64, ...) win over the file.\n";
 
 fn main() -> ExitCode {
     let packed = parse(std::env::args().skip(1)).and_then(|a| match pack(&a) {

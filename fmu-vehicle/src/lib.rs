@@ -35,4 +35,7 @@ pub use model::MotorCar;
 /// The equation sheet, the fixed part of `documentation/index.html`.
 pub const EQUATIONS_HTML: &str = include_str!("../doc/equations.html");
 
+#[cfg(feature = "fmi2")]
 fmi2::export_fmu!(MotorCar);
+#[cfg(feature = "fmi3")]
+fmi3::export_fmu!(MotorCar);

@@ -1,5 +1,5 @@
-//! The generated modelDescription.xml and documentation page equal the checked-in ones in
-//! `modelDescription/` (regenerate with `scripts/regen-model-description`), every parameter
+//! The generated modelDescription.xml and documentation page of each FMI version equal the
+//! checked-in ones in `modelDescription/` (FMI 2.0) and `modelDescription/fmi3/` (regenerate with `scripts/regen-model-description`), every parameter
 //! names its source, and the per-wheel outputs are declared in the runs the model writes.
 
 use fmu_vehicle::{EQUATIONS_HTML, MotorCar};
@@ -9,6 +9,7 @@ use std::path::Path;
 fn model_description_and_documentation_are_current() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../modelDescription");
     fmi2::check_model_files::<MotorCar>(&dir, EQUATIONS_HTML).unwrap();
+    fmi3::check_model_files::<MotorCar>(&dir.join("fmi3"), EQUATIONS_HTML).unwrap();
 }
 
 #[test]

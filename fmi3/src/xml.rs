@@ -1,0 +1,126 @@
+//! modelDescription.xml of FMI 3.0, written with quick-xml in the order of the FMI 3.0
+//! schema from the model's variable tables (the parts FMI 2.0 shares are in
+//! [`fmi_core::xml`]).
+
+use crate::{Fmi3, TIME_VR};
+use fmi_core::instance::Version;
+use fmi_core::model::{Model, all_variables};
+use fmi_core::xml::*;
+
+/// `generationTool`: this layer and its version.
+pub const GENERATION_TOOL: &str = concat!(
+    "traction-drive-fmu fmi3 export layer ",
+    env!("CARGO_PKG_VERSION"),
+    " (Rust)"
+);
+
+/// The complete modelDescription.xml.
+pub fn model_description<M: Model>() -> Result<String, String> {
+    check::<M>()?;
+    let info = &M::INFO;
+    let mut w = writer();
+    start(
+        &mut w,
+        "fmiModelDescription",
+        &[
+            ("fmiVersion", "3.0".into()),
+            ("modelName", info.model_name.into()),
+            ("instantiationToken", Fmi3::token::<M>()),
+            ("description", info.description.into()),
+            ("author", info.author.into()),
+            ("version", info.version.into()),
+            ("copyright", info.copyright.into()),
+            ("license", info.license.into()),
+            ("generationTool", GENERATION_TOOL.into()),
+            ("variableNamingConvention", "flat".into()),
+        ],
+    );
+    empty(
+        &mut w,
+        "CoSimulation",
+        &[
+            ("modelIdentifier", info.model_identifier.into()),
+            ("needsExecutionTool", t(false)),
+            ("canBeInstantiatedOnlyOncePerProcess", t(false)),
+            ("canGetAndSetFMUState", t(true)),
+            ("canSerializeFMUState", t(true)),
+            ("providesDirectionalDerivatives", t(false)),
+            ("providesAdjointDerivatives", t(false)),
+            ("providesPerElementDependencies", t(false)),
+            ("canHandleVariableCommunicationStepSize", t(true)),
+            ("maxOutputDerivativeOrder", "0".into()),
+            ("providesIntermediateUpdate", t(false)),
+            ("mightReturnEarlyFromDoStep", t(false)),
+            ("canReturnEarlyAfterIntermediateUpdate", t(false)),
+            ("hasEventMode", t(false)),
+            ("providesEvaluateDiscreteStates", t(false)),
+        ],
+    );
+    units_categories_experiment::<M>(&mut w);
+
+    let vars = all_variables::<M>();
+    start(&mut w, "ModelVariables", &[]);
+    empty(
+        &mut w,
+        "Float64",
+        &[
+            ("name", "time".into()),
+            ("valueReference", TIME_VR.to_string()),
+            ("description", "Simulation time, s".into()),
+            ("causality", "independent".into()),
+            ("variability", "continuous".into()),
+        ],
+    );
+    for &(index, v) in &vars {
+        let mut attrs = vec![
+            ("name", v.name.to_string()),
+            (
+                "valueReference",
+                Fmi3::value_reference(v.kind, index).to_string(),
+            ),
+            ("description", v.description.to_string()),
+            ("causality", v.causality.as_str().into()),
+            ("variability", v.variability.as_str().into()),
+        ];
+        if let Some(i) = v.initial {
+            attrs.push(("initial", i.as_str().into()));
+        }
+        attrs.extend(value_attributes(v));
+        empty(&mut w, Fmi3::type_name(v.kind), &attrs);
+    }
+    end(&mut w, "ModelVariables");
+
+    // Dependencies as value references (FMI 2.0 writes ModelVariables indices).
+    let structure = fmi_core::structure::derive::<M>()?;
+    let vr_at = |position: usize| {
+        let (index, v) = vars[position - 1];
+        Fmi3::value_reference(v.kind, index)
+    };
+    start(&mut w, "ModelStructure", &[]);
+    for (element, unknowns) in [
+        ("Output", &structure.outputs),
+        ("InitialUnknown", &structure.initial_unknowns),
+    ] {
+        for u in unknowns {
+            let list = |f: &dyn Fn(usize) -> String| {
+                u.dependencies
+                    .iter()
+                    .map(|&d| f(d))
+                    .collect::<Vec<_>>()
+                    .join(" ")
+            };
+            empty(
+                &mut w,
+                element,
+                &[
+                    ("valueReference", vr_at(u.index).to_string()),
+                    ("dependencies", list(&|d| vr_at(d).to_string())),
+                    ("dependenciesKind", list(&|_| "dependent".into())),
+                ],
+            );
+        }
+    }
+    end(&mut w, "ModelStructure");
+    end(&mut w, "fmiModelDescription");
+    Ok(finish(w))
+}

@@ -1,0 +1,217 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="TractionMotor" instantiationToken="{5bea0357-0611-e922-5807-52dc451466eb}" description="High-speed train traction motor: dq induction machine (Eqs. 4-7), two-level VSI (U0..U7, Eq. 8), direct torque control with speed PI (Eqs. 13-14), grid power (Eq. 12)" author="The traction-drive-fmu developers" version="0.1.0" copyright="Copyright (c) 2026 The traction-drive-fmu developers" license="MIT OR Apache-2.0 (LICENSE-MIT, LICENSE-APACHE); third-party licences in documentation/licenses/" generationTool="traction-drive-fmu fmi3 export layer 0.1.0 (Rust)" variableNamingConvention="flat">
+  <CoSimulation modelIdentifier="TractionMotor" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
+  <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+      <DisplayUnit name="%" factor="100.0" offset="0.0"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+      <DisplayUnit name="ms" factor="1000.0" offset="0.0"/>
+      <DisplayUnit name="us" factor="1000000.0" offset="0.0"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="kN.m" factor="0.001" offset="0.0"/>
+    </Unit>
+    <Unit name="N.m/rad">
+      <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+    </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="rpm" factor="9.549296585513721" offset="0.0"/>
+    </Unit>
+    <Unit name="A">
+      <BaseUnit A="1"/>
+      <DisplayUnit name="kA" factor="0.001" offset="0.0"/>
+    </Unit>
+    <Unit name="V">
+      <BaseUnit kg="1" m="2" s="-3" A="-1"/>
+      <DisplayUnit name="kV" factor="0.001" offset="0.0"/>
+    </Unit>
+    <Unit name="Ohm">
+      <BaseUnit kg="1" m="2" s="-3" A="-2"/>
+      <DisplayUnit name="mOhm" factor="1000.0" offset="0.0"/>
+    </Unit>
+    <Unit name="H">
+      <BaseUnit kg="1" m="2" s="-2" A="-2"/>
+      <DisplayUnit name="mH" factor="1000.0" offset="0.0"/>
+    </Unit>
+    <Unit name="Wb">
+      <BaseUnit kg="1" m="2" s="-2" A="-1"/>
+    </Unit>
+    <Unit name="W">
+      <BaseUnit kg="1" m="2" s="-3"/>
+      <DisplayUnit name="kW" factor="0.001" offset="0.0"/>
+      <DisplayUnit name="MW" factor="1e-6" offset="0.0"/>
+    </Unit>
+    <Unit name="VA">
+      <BaseUnit kg="1" m="2" s="-3"/>
+      <DisplayUnit name="kVA" factor="0.001" offset="0.0"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Errors: invalid arguments, call sequence, parameters, inputs, divergence"/>
+    <Category name="logStatusWarning" description="Warnings: questionable but admissible values"/>
+    <Category name="logCalls" description="Every FMI function call with its arguments"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="0.5" stepSize="0.0001"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="0" description="Simulation time, s" causality="independent" variability="continuous"/>
+    <Float64 name="Rs" valueReference="1" description="Stator resistance per phase, Ohm. [E] typical for a 300 kW traction motor (0.10-0.15 changes little)" causality="parameter" variability="fixed" initial="exact" unit="Ohm" displayUnit="mOhm" min="0.0001" max="10.0" start="0.12"/>
+    <Float64 name="Rr" valueReference="2" description="Rotor resistance per phase referred to the stator, Ohm. [E] from the 2 Hz rated slip of a 300 kW, 2000 V, 140 Hz, 4140 rpm MT205-class nameplate [M]" causality="parameter" variability="fixed" initial="exact" unit="Ohm" displayUnit="mOhm" min="0.0001" max="10.0" start="0.166"/>
+    <Float64 name="Lls" valueReference="3" description="Stator leakage inductance, H (Ls = Lm + Lls). [E] from the 1400 A start-up peak = psi/(sigma*Ls)" causality="parameter" variability="fixed" initial="exact" unit="H" displayUnit="mH" min="1e-6" max="0.1" start="0.0012"/>
+    <Float64 name="Llr" valueReference="4" description="Rotor leakage inductance referred to the stator, H (Lr = Lm + Llr). [E] as Lls" causality="parameter" variability="fixed" initial="exact" unit="H" displayUnit="mH" min="1e-6" max="0.1" start="0.0012"/>
+    <Float64 name="Lm" valueReference="5" description="Magnetising (mutual) inductance, H. [E] from 72 A no-load and 200 A / 185 A stator / rotor RMS at 2500 N.m" causality="parameter" variability="fixed" initial="exact" unit="H" displayUnit="mH" min="0.0001" max="10.0" start="0.0325"/>
+    <Float64 name="J" valueReference="6" description="Rotor inertia, kg.m2; used only with lumped_mechanics (the vehicle FMU owns the rotor inertia otherwise). [E] 1.5-4" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0.01" max="1000.0" start="2.5"/>
+    <Float64 name="D" valueReference="7" description="Viscous damping of the rotor, Eq. (7), N.m.s/rad; lumped_mechanics only. [E]" causality="parameter" variability="fixed" initial="exact" unit="N.m.s/rad" min="0.0" max="1000.0" start="0.0"/>
+    <Float64 name="omega_m_start" valueReference="8" description="Initial rotor speed for lumped_mechanics, rad/s, positive = forward. [E]" causality="parameter" variability="fixed" initial="exact" unit="rad/s" displayUnit="rpm" min="-2000.0" max="2000.0" start="0.0"/>
+    <Float64 name="Vdc" valueReference="9" description="DC-link voltage of the two-level inverter, V. [S] CRH2 converter description (2600-3000 V)" causality="parameter" variability="fixed" initial="exact" unit="V" displayUnit="kV" min="10.0" max="10000.0" start="3000.0"/>
+    <Float64 name="psi_ref" valueReference="10" description="Stator flux reference as power-invariant alpha-beta magnitude, Wb (= sqrt(3) x per-phase RMS, 2.425 Wb). [E] gives the 72 A no-load current psi/Ls" causality="parameter" variability="fixed" initial="exact" unit="Wb" min="0.01" max="100.0" start="4.2"/>
+    <Float64 name="psi_band" valueReference="11" description="Half width of the two-level flux hysteresis band, Wb. [M] Simscape DTC default" causality="parameter" variability="fixed" initial="exact" unit="Wb" min="1e-5" max="1.0" start="0.02"/>
+    <Float64 name="T_band" valueReference="12" description="Half width of the three-level torque hysteresis band, N.m. [E] reproduces the +-150 N.m ripple of Fig. 8" causality="parameter" variability="fixed" initial="exact" unit="N.m" min="0.1" max="100000.0" start="150.0"/>
+    <Float64 name="Ts" valueReference="13" description="DTC sample time (flux/torque estimation, comparators, switching table, speed PI), s. [E] 50 us and above inflate the cruise rotor current beyond 13 A" causality="parameter" variability="fixed" initial="exact" unit="s" displayUnit="us" min="1e-7" max="0.001" start="2e-5"/>
+    <Float64 name="Kp" valueReference="14" description="Proportional gain of the speed PI, N.m per rad/s. [E]" causality="parameter" variability="fixed" initial="exact" unit="N.m.s/rad" min="0.0" max="1000000.0" start="900.0"/>
+    <Float64 name="Ki" valueReference="15" description="Integral gain of the speed PI, N.m per rad. [E]" causality="parameter" variability="fixed" initial="exact" unit="N.m/rad" min="0.0" max="100000000.0" start="450.0"/>
+    <Float64 name="T_max" valueReference="16" description="Largest torque of the envelope (constant-torque region, motoring and braking), N.m. [E] the paper&apos;s +-2500 N.m plateaus" causality="parameter" variability="fixed" initial="exact" unit="N.m" displayUnit="kN.m" min="1.0" max="100000.0" start="2500.0"/>
+    <Float64 name="tau_bias" valueReference="17" description="Time constant of the torque-bias integrator that centres the three-level torque hysteresis on the reference (mean torque = reference), s; 0 = off (the paper&apos;s plain comparator, mean torque half a band low). [E]" causality="parameter" variability="fixed" initial="exact" unit="s" displayUnit="ms" min="0.0" max="10.0" start="0.01"/>
+    <Float64 name="P_max" valueReference="18" description="Rated mechanical power per motor, motoring and regenerative braking (constant-power region above omega_base = P_max/T_max), W. [M] CRH380A: 9.6 MW over the 24 motors of its 8-car 6M2T set; with T_max the base speed is 160 rad/s (104 km/h), above the paper&apos;s 100 km/h" causality="parameter" variability="fixed" initial="exact" unit="W" displayUnit="kW" min="1000.0" max="100000000.0" start="400000.0"/>
+    <Float64 name="omega_max" valueReference="19" description="Maximum rotor speed of the envelope, rad/s (beyond it the status output and a warning say so). [S] CRH380A&apos;s 350 km/h design operating speed through r0 = 0.43 m and the 69/29 gear: 537.95 rad/s, 5137 rpm" causality="parameter" variability="fixed" initial="exact" unit="rad/s" displayUnit="rpm" min="1.0" max="2000.0" start="538.0"/>
+    <Float64 name="I_max" valueReference="20" description="Stator current limit, as the phase amplitude of the current space vector (sqrt(2/3)|i_alpha_beta|, = sqrt(2) x RMS in steady state), A; the steady-state torque limit uses 90 % of it, the current guard acts at it. [E] about twice the 284 A amplitude (201 A RMS) at 2500 N.m, within a 1200 A IGBT module&apos;s rating" causality="parameter" variability="fixed" initial="exact" unit="A" min="1.0" max="100000.0" start="600.0"/>
+    <Float64 name="k_u" valueReference="21" description="Voltage margin of field weakening: the flux reference is k_u x the flux that the inverter&apos;s circular-path voltage 0.907 x sqrt(2/3) Vdc can drive at the rotor&apos;s electrical speed (the rest covers slip, stator resistance and torque dynamics). [E]" causality="parameter" variability="fixed" initial="exact" unit="1" min="0.1" max="1.0" start="0.9"/>
+    <Float64 name="k_po" valueReference="22" description="Pull-out margin: the torque limit never exceeds k_po x the pull-out torque at the present flux reference. [E]" causality="parameter" variability="fixed" initial="exact" unit="1" min="0.1" max="1.0" start="0.75"/>
+    <Float64 name="omega_base" valueReference="23" description="Base speed P_max/T_max: constant torque below, constant power above, rad/s" causality="calculatedParameter" variability="fixed" initial="calculated" unit="rad/s" displayUnit="rpm"/>
+    <Float64 name="omega_fw" valueReference="24" description="Field-weakening speed: above it the flux reference falls as 1/omega (k_u x voltage limit at psi_ref), rad/s" causality="calculatedParameter" variability="fixed" initial="calculated" unit="rad/s" displayUnit="rpm"/>
+    <Float64 name="T_pullout" valueReference="25" description="Pull-out (breakdown) torque at the nominal flux psi_ref, n_p (1 - sigma) psi^2 / (2 sigma Ls), N.m" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N.m" displayUnit="kN.m"/>
+    <Float64 name="eta_g" valueReference="26" description="Traction drive system efficiency eta_g of Eq. (12). [P] Table 3" causality="parameter" variability="fixed" initial="exact" unit="1" min="0.01" max="1.0" start="0.95"/>
+    <Float64 name="eta_M" valueReference="27" description="Traction motor efficiency eta_M of Eq. (12). [P] Table 3" causality="parameter" variability="fixed" initial="exact" unit="1" min="0.01" max="1.0" start="0.94"/>
+    <Float64 name="eta_i" valueReference="28" description="Power electronics conversion efficiency eta_i of Eq. (12). [P] Table 3" causality="parameter" variability="fixed" initial="exact" unit="1" min="0.01" max="1.0" start="0.96"/>
+    <Float64 name="S_aux" valueReference="29" description="Auxiliary inverter capacity S_aux of Eq. (12), VA (4 x 394 kVA). [P] Table 3" causality="parameter" variability="fixed" initial="exact" unit="VA" displayUnit="kVA" min="0.0" max="1000000000.0" start="1576000.0"/>
+    <Float64 name="cos_phi_aux" valueReference="30" description="Auxiliary inverter power factor of Eq. (12). [P] Table 3" causality="parameter" variability="fixed" initial="exact" unit="1" min="0.0" max="1.0" start="0.87"/>
+    <Float64 name="omega_m" valueReference="31" description="Rotor mechanical angular velocity from the mechanics (vehicle FMU), rad/s, positive = forward; ignored with lumped_mechanics" causality="input" variability="continuous" unit="rad/s" displayUnit="rpm" min="-2000.0" max="2000.0" start="0.0"/>
+    <Float64 name="omega_ref" valueReference="32" description="Rotor speed reference of the speed PI, rad/s, positive = forward. Default [P] the paper&apos;s traction reference 153 rad/s (braking: 60 rad/s)" causality="input" variability="continuous" unit="rad/s" displayUnit="rpm" min="-2000.0" max="2000.0" start="153.0"/>
+    <Float64 name="T_ref_in" valueReference="33" description="Torque reference in torque-control mode (control_mode = 1), N.m, positive = motoring; limited to the envelope T_limit (a warning and status bit 2 say so)" causality="input" variability="continuous" unit="N.m" min="-100000.0" max="100000.0" start="0.0"/>
+    <Float64 name="T_load" valueReference="34" description="Load torque T_m of Eq. (7) on the rotor, N.m, positive = braking the forward motion; lumped_mechanics only" causality="input" variability="continuous" unit="N.m" min="-100000.0" max="100000.0" start="0.0"/>
+    <Float64 name="T_e" valueReference="35" description="Electromagnetic (air-gap) torque of the machine, Eq. (6), at the communication point, N.m, positive = motoring (accelerates forward rotation)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="T_e_avg" valueReference="36" description="Electromagnetic torque averaged over the last communication step (impulse-preserving coupling), N.m, positive = motoring" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="T_ref" valueReference="37" description="Torque reference of the DTC (speed PI output or T_ref_in, limited to the envelope; 0 while magnetising) at the last sample, N.m" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="T_limit" valueReference="38" description="Torque limit of the envelope at the present rotor speed (both directions), N.m: min(T_max, P_max/|omega|, k_po x pull-out, current limit); the output &apos;limit&apos; says which" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="psi_ref_fw" valueReference="39" description="Stator flux reference in effect: psi_ref, or less above omega_fw (field weakening), Wb" causality="output" variability="continuous" initial="calculated" unit="Wb"/>
+    <Float64 name="i_s_peak" valueReference="40" description="Largest stator current over the last step, as the phase amplitude of the space vector sqrt(2/3)|i_s| at the DTC samples and the step end, A (compare with I_max)" causality="output" variability="continuous" initial="calculated" unit="A"/>
+    <Float64 name="T_est" valueReference="41" description="DTC torque estimate, Eq. (14), at the last sample, N.m" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="psi_s" valueReference="42" description="Stator flux linkage magnitude of the machine, power-invariant alpha-beta, Wb" causality="output" variability="continuous" initial="calculated" unit="Wb"/>
+    <Float64 name="psi_s_est" valueReference="43" description="DTC stator flux estimate magnitude, Eq. (13), Wb" causality="output" variability="continuous" initial="calculated" unit="Wb"/>
+    <Float64 name="psi_s_alpha" valueReference="44" description="Stator flux linkage, alpha component (stator frame, alpha = phase a axis), Wb" causality="output" variability="continuous" initial="calculated" unit="Wb"/>
+    <Float64 name="psi_s_beta" valueReference="45" description="Stator flux linkage, beta component, Wb" causality="output" variability="continuous" initial="calculated" unit="Wb"/>
+    <Float64 name="psi_r" valueReference="46" description="Rotor flux linkage magnitude referred to the stator, Wb" causality="output" variability="continuous" initial="calculated" unit="Wb"/>
+    <Float64 name="i_s_a" valueReference="47" description="Stator current of phase a, A, positive into the machine" causality="output" variability="continuous" initial="calculated" unit="A"/>
+    <Float64 name="i_s_b" valueReference="48" description="Stator current of phase b, A, positive into the machine" causality="output" variability="continuous" initial="calculated" unit="A"/>
+    <Float64 name="i_s_c" valueReference="49" description="Stator current of phase c, A, positive into the machine" causality="output" variability="continuous" initial="calculated" unit="A"/>
+    <Float64 name="i_r_a" valueReference="50" description="Rotor current of phase a, referred to the stator and expressed in stator coordinates, A" causality="output" variability="continuous" initial="calculated" unit="A"/>
+    <Float64 name="i_r_b" valueReference="51" description="Rotor current of phase b, referred to the stator and expressed in stator coordinates, A" causality="output" variability="continuous" initial="calculated" unit="A"/>
+    <Float64 name="i_r_c" valueReference="52" description="Rotor current of phase c, referred to the stator and expressed in stator coordinates, A" causality="output" variability="continuous" initial="calculated" unit="A"/>
+    <Float64 name="u_s_a" valueReference="53" description="Stator phase-to-neutral voltage of phase a from the inverter state at the communication point, V" causality="output" variability="continuous" initial="calculated" unit="V"/>
+    <Float64 name="u_s_b" valueReference="54" description="Stator phase-to-neutral voltage of phase b, V" causality="output" variability="continuous" initial="calculated" unit="V"/>
+    <Float64 name="u_s_c" valueReference="55" description="Stator phase-to-neutral voltage of phase c, V" causality="output" variability="continuous" initial="calculated" unit="V"/>
+    <Float64 name="omega_rotor" valueReference="56" description="Rotor speed the motor ran at: omega_m, or the integrated speed with lumped_mechanics, rad/s" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="rpm"/>
+    <Float64 name="f_s" valueReference="57" description="Stator (flux) frequency averaged over the last communication step, Hz, positive = forward rotating field" causality="output" variability="continuous" initial="calculated" unit="Hz"/>
+    <Float64 name="f_slip" valueReference="58" description="Slip frequency f_s - n_p*omega_rotor/(2 pi), Hz, positive when motoring" causality="output" variability="continuous" initial="calculated" unit="Hz"/>
+    <Float64 name="P_mech" valueReference="59" description="Mechanical (air-gap) power T_e*omega averaged over the last step, W, positive = motoring" causality="output" variability="continuous" initial="calculated" unit="W" displayUnit="kW"/>
+    <Float64 name="P_dc" valueReference="60" description="Electrical power into the machine u.i (= inverter DC-side power for a lossless inverter) averaged over the last step, W, positive = motoring" causality="output" variability="continuous" initial="calculated" unit="W" displayUnit="kW"/>
+    <Float64 name="P_loss" valueReference="61" description="Stator and rotor copper losses averaged over the last step, W" causality="output" variability="continuous" initial="calculated" unit="W" displayUnit="kW"/>
+    <Float64 name="P_grid" valueReference="62" description="Catenary power by Eq. (12) for n_grid_motors motors like this one plus the auxiliary load, W, positive = drawn (P_F), negative = fed back (-P_B)" causality="output" variability="continuous" initial="calculated" unit="W" displayUnit="kW"/>
+    <Int32 name="n_p" valueReference="100000" description="Number of pole pairs. [P] 49 Hz stator = 2 x 24.5 Hz pinion rotation" causality="parameter" variability="fixed" initial="exact" min="1" max="20" start="2"/>
+    <Int32 name="control_mode" valueReference="100001" description="0 = speed control (speed PI on omega_ref - omega_m gives T_ref; [P] the paper&apos;s mode), 1 = torque control (T_ref = T_ref_in)" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0"/>
+    <Int32 name="n_grid_motors" valueReference="100002" description="Number of motors in Eq. (12): the &apos;16&apos; read as 4 motor cars x 4 motors of an 8-car train, applied to braking too. [P]/[E]" causality="parameter" variability="fixed" initial="exact" min="1" max="1000" start="16"/>
+    <Int32 name="vector" valueReference="100003" description="Inverter voltage vector applied at the communication point: 0..7 for U0..U7" causality="output" variability="discrete" initial="calculated"/>
+    <Int32 name="sector" valueReference="100004" description="Sector 1..6 of the estimated stator flux (sector 1 = [-30 deg, 30 deg))" causality="output" variability="discrete" initial="calculated"/>
+    <Int32 name="torque_state" valueReference="100005" description="Torque comparator output: 1 increase, 0 hold, -1 decrease" causality="output" variability="discrete" initial="calculated"/>
+    <Int32 name="flux_state" valueReference="100006" description="Flux comparator output: 1 increase, 0 decrease" causality="output" variability="discrete" initial="calculated"/>
+    <Int32 name="limit" valueReference="100007" description="Which bound sets T_limit at the present speed: 1 T_max (constant torque), 2 P_max (constant power), 3 pull-out, 4 stator current" causality="output" variability="discrete" initial="calculated"/>
+    <Int32 name="status" valueReference="100008" description="Drive status over the last step, a sum of flags: 1 magnetising (torque held at 0), 2 torque demand beyond the envelope (limited to T_limit), 4 current guard acted (|i_s| reached I_max), 8 rotor speed beyond omega_max, 16 torque not held (more than 3 bands off for 20 ms), 32 field weakening, 64 stator flux more than 2 bands below its reference for 2 ms (voltage insufficient). 0 = inside the envelope at full flux" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="lumped_mechanics" valueReference="200000" description="true: integrate Eq. (7) with J, D and T_load inside the FMU (stand-alone start-up); false: take omega_m from outside (coupled to the vehicle FMU; [P] the paper&apos;s set-up)" causality="parameter" variability="fixed" initial="exact" start="false"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="35" dependencies="" dependenciesKind=""/>
+    <Output valueReference="36" dependencies="" dependenciesKind=""/>
+    <Output valueReference="37" dependencies="" dependenciesKind=""/>
+    <Output valueReference="38" dependencies="" dependenciesKind=""/>
+    <Output valueReference="39" dependencies="" dependenciesKind=""/>
+    <Output valueReference="40" dependencies="" dependenciesKind=""/>
+    <Output valueReference="41" dependencies="" dependenciesKind=""/>
+    <Output valueReference="42" dependencies="" dependenciesKind=""/>
+    <Output valueReference="43" dependencies="" dependenciesKind=""/>
+    <Output valueReference="44" dependencies="" dependenciesKind=""/>
+    <Output valueReference="45" dependencies="" dependenciesKind=""/>
+    <Output valueReference="46" dependencies="" dependenciesKind=""/>
+    <Output valueReference="47" dependencies="" dependenciesKind=""/>
+    <Output valueReference="48" dependencies="" dependenciesKind=""/>
+    <Output valueReference="49" dependencies="" dependenciesKind=""/>
+    <Output valueReference="50" dependencies="" dependenciesKind=""/>
+    <Output valueReference="51" dependencies="" dependenciesKind=""/>
+    <Output valueReference="52" dependencies="" dependenciesKind=""/>
+    <Output valueReference="53" dependencies="" dependenciesKind=""/>
+    <Output valueReference="54" dependencies="" dependenciesKind=""/>
+    <Output valueReference="55" dependencies="" dependenciesKind=""/>
+    <Output valueReference="56" dependencies="" dependenciesKind=""/>
+    <Output valueReference="57" dependencies="" dependenciesKind=""/>
+    <Output valueReference="58" dependencies="" dependenciesKind=""/>
+    <Output valueReference="59" dependencies="" dependenciesKind=""/>
+    <Output valueReference="60" dependencies="" dependenciesKind=""/>
+    <Output valueReference="61" dependencies="" dependenciesKind=""/>
+    <Output valueReference="62" dependencies="" dependenciesKind=""/>
+    <Output valueReference="100003" dependencies="" dependenciesKind=""/>
+    <Output valueReference="100004" dependencies="" dependenciesKind=""/>
+    <Output valueReference="100005" dependencies="" dependenciesKind=""/>
+    <Output valueReference="100006" dependencies="" dependenciesKind=""/>
+    <Output valueReference="100007" dependencies="" dependenciesKind=""/>
+    <Output valueReference="100008" dependencies="" dependenciesKind=""/>
+    <InitialUnknown valueReference="23" dependencies="16 18" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="24" dependencies="9 10 21 100000" dependenciesKind="dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="25" dependencies="3 4 5 10 100000" dependenciesKind="dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="35" dependencies="" dependenciesKind=""/>
+    <InitialUnknown valueReference="36" dependencies="" dependenciesKind=""/>
+    <InitialUnknown valueReference="37" dependencies="" dependenciesKind=""/>
+    <InitialUnknown valueReference="38" dependencies="16 100000" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="39" dependencies="10" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="40" dependencies="" dependenciesKind=""/>
+    <InitialUnknown valueReference="41" dependencies="" dependenciesKind=""/>
+    <InitialUnknown valueReference="42" dependencies="" dependenciesKind=""/>
+    <InitialUnknown valueReference="43" dependencies="" dependenciesKind=""/>
+    <InitialUnknown valueReference="44" dependencies="" dependenciesKind=""/>
+    <InitialUnknown valueReference="45" dependencies="" dependenciesKind=""/>
+    <InitialUnknown valueReference="46" dependencies="" dependenciesKind=""/>
+    <InitialUnknown valueReference="47" dependencies="" dependenciesKind=""/>
+    <InitialUnknown valueReference="48" dependencies="" dependenciesKind=""/>
+    <InitialUnknown valueReference="49" dependencies="" dependenciesKind=""/>
+    <InitialUnknown valueReference="50" dependencies="" dependenciesKind=""/>
+    <InitialUnknown valueReference="51" dependencies="" dependenciesKind=""/>
+    <InitialUnknown valueReference="52" dependencies="" dependenciesKind=""/>
+    <InitialUnknown valueReference="53" dependencies="" dependenciesKind=""/>
+    <InitialUnknown valueReference="54" dependencies="" dependenciesKind=""/>
+    <InitialUnknown valueReference="55" dependencies="" dependenciesKind=""/>
+    <InitialUnknown valueReference="56" dependencies="8 31" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="57" dependencies="8 31 100000" dependenciesKind="dependent dependent dependent"/>
+    <InitialUnknown valueReference="58" dependencies="" dependenciesKind=""/>
+    <InitialUnknown valueReference="59" dependencies="8 31" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="60" dependencies="" dependenciesKind=""/>
+    <InitialUnknown valueReference="61" dependencies="" dependenciesKind=""/>
+    <InitialUnknown valueReference="62" dependencies="29 30" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="100003" dependencies="" dependenciesKind=""/>
+    <InitialUnknown valueReference="100004" dependencies="" dependenciesKind=""/>
+    <InitialUnknown valueReference="100005" dependencies="" dependenciesKind=""/>
+    <InitialUnknown valueReference="100006" dependencies="" dependenciesKind=""/>
+    <InitialUnknown valueReference="100007" dependencies="100000" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="100008" dependencies="" dependenciesKind=""/>
+  </ModelStructure>
+</fmiModelDescription>
