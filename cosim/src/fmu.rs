@@ -1,12 +1,15 @@
-//! Importing an FMI 2.0 Co-Simulation FMU as any tool does: unzip to a temporary
-//! directory, read modelDescription.xml, `dlopen` `binaries/linux64/<modelIdentifier>.so`,
-//! resolve all 34 functions (a missing one fails the load), and instantiate with a logger.
-//! Everything is freed on drop.
+//! Importing an FMI 2.0 or 3.0 Co-Simulation FMU as any tool does: unzip to a temporary
+//! directory, read modelDescription.xml, `dlopen` the binary of this platform
+//! (`binaries/linux64/<modelIdentifier>.so` for FMI 2.0, `binaries/x86_64-linux/…` for 3.0),
+//! resolve its functions as the function-pointer types of `fmi2::types::functions` and
+//! `fmi3::types` (all 34 of FMI 2.0; of FMI 3.0 the 21 a Co-Simulation master calls; a
+//! missing one fails the load). Everything is freed on drop.
 
 use crate::error::{Error, Result};
 use crate::md::{self, ModelDescription};
-use fmi2::types::*;
-use std::ffi::{CStr, CString, c_char, c_int, c_void};
+use fmi2::types::functions::*;
+use fmi3::types::*;
+use std::ffi::{CStr, CString, c_char, c_void};
 use std::path::{Path, PathBuf};
 
 /// A temporary folder, removed on drop.
@@ -105,14 +108,30 @@ pub fn read_model_description(path: &Path) -> Result<ModelDescription> {
     Ok(md)
 }
 
-/// FMI 2.0 Co-Simulation with a model identifier that is a C identifier (so that the
+/// The FMI versions this master imports, and the folder of each with this platform's
+/// binary.
+const PLATFORM_FOLDERS: [(&str, &str); 2] = [
+    ("2.0", "binaries/linux64"),
+    ("3.0", "binaries/x86_64-linux"),
+];
+
+/// The folder of this platform's binary for the FMU's FMI version.
+fn platform_folder(md: &ModelDescription) -> &'static str {
+    PLATFORM_FOLDERS
+        .iter()
+        .find(|(v, _)| *v == md.fmi_version)
+        .map(|(_, f)| *f)
+        .expect("checked by check_model_description")
+}
+
+/// FMI 2.0 or 3.0 Co-Simulation with a model identifier that is a C identifier (so that the
 /// binary it names lies inside the archive).
 fn check_model_description(path: &Path, md: &ModelDescription) -> Result<()> {
-    if md.fmi_version != "2.0" {
+    if !PLATFORM_FOLDERS.iter().any(|(v, _)| *v == md.fmi_version) {
         return Err(fmu_err(
             path,
             format!(
-                "fmiVersion is '{}', only FMI 2.0 is supported",
+                "fmiVersion is '{}', only FMI 2.0 and 3.0 are supported",
                 md.fmi_version
             ),
         ));
@@ -143,12 +162,12 @@ fn check_model_description(path: &Path, md: &ModelDescription) -> Result<()> {
     Ok(())
 }
 
-/// What a run needs of the archive: the model description, this platform's binaries and
-/// the resources. The rest (documentation, licences, the other platforms' binaries) is
-/// checked like everything else but not written out.
+/// What a run needs of the archive: the model description, this platform's binaries (of
+/// either version's folder) and the resources. The rest (documentation, licences, the other
+/// platforms' binaries) is checked like everything else but not written out.
 fn needed(rel: &Path) -> bool {
     rel == Path::new("modelDescription.xml")
-        || rel.starts_with("binaries/linux64")
+        || PLATFORM_FOLDERS.iter().any(|(_, f)| rel.starts_with(f))
         || rel.starts_with("resources")
 }
 
@@ -219,7 +238,7 @@ fn extract(
 }
 
 /// Unzips `path` into a private folder and reads its model description; refuses anything
-/// but FMI 2.0 CS.
+/// but FMI 2.0 or 3.0 CS.
 pub fn unzip(path: &Path) -> Result<Unzipped> {
     unzip_within(path, MAX_UNPACKED)
 }
@@ -235,20 +254,20 @@ pub fn unzip_within(path: &Path, max_bytes: u64) -> Result<Unzipped> {
 }
 
 macro_rules! functions {
-    ($($name:ident : $ty:ty),* $(,)?) => {
+    ($table:ident { $($name:ident : $ty:ty),* $(,)? }) => {
         /// The FMU's functions, all resolved at load.
         #[allow(non_snake_case)]
-        pub struct Functions { $(pub $name: $ty),* }
-        impl Functions {
+        pub struct $table { $(pub $name: $ty),* }
+        impl $table {
             /// # Safety
             /// `lib` must be a live handle from `dlopen`.
-            unsafe fn resolve(lib: *mut c_void, path: &Path) -> Result<Functions> {
-                Ok(Functions { $($name: {
+            unsafe fn resolve(lib: *mut c_void, path: &Path) -> Result<$table> {
+                Ok($table { $($name: {
                     let sym = unsafe { libc::dlsym(lib, concat!(stringify!($name), "\0").as_ptr() as *const c_char) };
                     if sym.is_null() {
                         return Err(fmu_err(path, concat!("the binary does not export ", stringify!($name))));
                     }
-                    // SAFETY: the symbol has the FMI 2.0 signature of its name.
+                    // SAFETY: the symbol has the standard's signature of its name.
                     unsafe { std::mem::transmute::<*mut c_void, $ty>(sym) }
                 }),* })
             }
@@ -256,42 +275,71 @@ macro_rules! functions {
     };
 }
 
-type C = fmi2Component;
-functions! {
-    fmi2GetTypesPlatform: unsafe extern "C" fn() -> *const c_char,
-    fmi2GetVersion: unsafe extern "C" fn() -> *const c_char,
-    fmi2SetDebugLogging: unsafe extern "C" fn(C, c_int, usize, *const fmi2String) -> c_int,
-    fmi2Instantiate: unsafe extern "C" fn(fmi2String, c_int, fmi2String, fmi2String, *const fmi2CallbackFunctions, c_int, c_int) -> C,
-    fmi2FreeInstance: unsafe extern "C" fn(C),
-    fmi2SetupExperiment: unsafe extern "C" fn(C, c_int, f64, f64, c_int, f64) -> c_int,
-    fmi2EnterInitializationMode: unsafe extern "C" fn(C) -> c_int,
-    fmi2ExitInitializationMode: unsafe extern "C" fn(C) -> c_int,
-    fmi2Terminate: unsafe extern "C" fn(C) -> c_int,
-    fmi2Reset: unsafe extern "C" fn(C) -> c_int,
-    fmi2GetReal: unsafe extern "C" fn(C, *const u32, usize, *mut f64) -> c_int,
-    fmi2GetInteger: unsafe extern "C" fn(C, *const u32, usize, *mut c_int) -> c_int,
-    fmi2GetBoolean: unsafe extern "C" fn(C, *const u32, usize, *mut c_int) -> c_int,
-    fmi2GetString: unsafe extern "C" fn(C, *const u32, usize, *mut fmi2String) -> c_int,
-    fmi2SetReal: unsafe extern "C" fn(C, *const u32, usize, *const f64) -> c_int,
-    fmi2SetInteger: unsafe extern "C" fn(C, *const u32, usize, *const c_int) -> c_int,
-    fmi2SetBoolean: unsafe extern "C" fn(C, *const u32, usize, *const c_int) -> c_int,
-    fmi2SetString: unsafe extern "C" fn(C, *const u32, usize, *const fmi2String) -> c_int,
-    fmi2GetFMUstate: unsafe extern "C" fn(C, *mut fmi2FMUstate) -> c_int,
-    fmi2SetFMUstate: unsafe extern "C" fn(C, fmi2FMUstate) -> c_int,
-    fmi2FreeFMUstate: unsafe extern "C" fn(C, *mut fmi2FMUstate) -> c_int,
-    fmi2SerializedFMUstateSize: unsafe extern "C" fn(C, fmi2FMUstate, *mut usize) -> c_int,
-    fmi2SerializeFMUstate: unsafe extern "C" fn(C, fmi2FMUstate, *mut c_char, usize) -> c_int,
-    fmi2DeSerializeFMUstate: unsafe extern "C" fn(C, *const c_char, usize, *mut fmi2FMUstate) -> c_int,
-    fmi2GetDirectionalDerivative: unsafe extern "C" fn(C, *const u32, usize, *const u32, usize, *const f64, *mut f64) -> c_int,
-    fmi2SetRealInputDerivatives: unsafe extern "C" fn(C, *const u32, usize, *const c_int, *const f64) -> c_int,
-    fmi2GetRealOutputDerivatives: unsafe extern "C" fn(C, *const u32, usize, *const c_int, *mut f64) -> c_int,
-    fmi2DoStep: unsafe extern "C" fn(C, f64, f64, c_int) -> c_int,
-    fmi2CancelStep: unsafe extern "C" fn(C) -> c_int,
-    fmi2GetStatus: unsafe extern "C" fn(C, c_int, *mut c_int) -> c_int,
-    fmi2GetRealStatus: unsafe extern "C" fn(C, c_int, *mut f64) -> c_int,
-    fmi2GetIntegerStatus: unsafe extern "C" fn(C, c_int, *mut c_int) -> c_int,
-    fmi2GetBooleanStatus: unsafe extern "C" fn(C, c_int, *mut c_int) -> c_int,
-    fmi2GetStringStatus: unsafe extern "C" fn(C, c_int, *mut fmi2String) -> c_int,
+functions! { Functions2 {
+    fmi2GetTypesPlatform: fmi2GetTypesPlatformTYPE,
+    fmi2GetVersion: fmi2GetVersionTYPE,
+    fmi2SetDebugLogging: fmi2SetDebugLoggingTYPE,
+    fmi2Instantiate: fmi2InstantiateTYPE,
+    fmi2FreeInstance: fmi2FreeInstanceTYPE,
+    fmi2SetupExperiment: fmi2SetupExperimentTYPE,
+    fmi2EnterInitializationMode: fmi2ComponentTYPE,
+    fmi2ExitInitializationMode: fmi2ComponentTYPE,
+    fmi2Terminate: fmi2ComponentTYPE,
+    fmi2Reset: fmi2ComponentTYPE,
+    fmi2GetReal: fmi2GetRealTYPE,
+    fmi2GetInteger: fmi2GetIntegerTYPE,
+    fmi2GetBoolean: fmi2GetBooleanTYPE,
+    fmi2GetString: fmi2GetStringTYPE,
+    fmi2SetReal: fmi2SetRealTYPE,
+    fmi2SetInteger: fmi2SetIntegerTYPE,
+    fmi2SetBoolean: fmi2SetBooleanTYPE,
+    fmi2SetString: fmi2SetStringTYPE,
+    fmi2GetFMUstate: fmi2GetFMUstateTYPE,
+    fmi2SetFMUstate: fmi2SetFMUstateTYPE,
+    fmi2FreeFMUstate: fmi2GetFMUstateTYPE,
+    fmi2SerializedFMUstateSize: fmi2SerializedFMUstateSizeTYPE,
+    fmi2SerializeFMUstate: fmi2SerializeFMUstateTYPE,
+    fmi2DeSerializeFMUstate: fmi2DeSerializeFMUstateTYPE,
+    fmi2GetDirectionalDerivative: fmi2GetDirectionalDerivativeTYPE,
+    fmi2SetRealInputDerivatives: fmi2SetRealInputDerivativesTYPE,
+    fmi2GetRealOutputDerivatives: fmi2GetRealOutputDerivativesTYPE,
+    fmi2DoStep: fmi2DoStepTYPE,
+    fmi2CancelStep: fmi2ComponentTYPE,
+    fmi2GetStatus: fmi2GetStatusTYPE,
+    fmi2GetRealStatus: fmi2GetRealStatusTYPE,
+    fmi2GetIntegerStatus: fmi2GetIntegerStatusTYPE,
+    fmi2GetBooleanStatus: fmi2GetBooleanStatusTYPE,
+    fmi2GetStringStatus: fmi2GetStringStatusTYPE,
+} }
+
+functions! { Functions3 {
+    fmi3GetVersion: fmi3GetVersionTYPE,
+    fmi3SetDebugLogging: fmi3SetDebugLoggingTYPE,
+    fmi3InstantiateCoSimulation: fmi3InstantiateCoSimulationTYPE,
+    fmi3FreeInstance: fmi3FreeInstanceTYPE,
+    fmi3EnterInitializationMode: fmi3EnterInitializationModeTYPE,
+    fmi3ExitInitializationMode: fmi3InstanceTYPE,
+    fmi3Terminate: fmi3InstanceTYPE,
+    fmi3Reset: fmi3InstanceTYPE,
+    fmi3GetFloat64: fmi3GetFloat64TYPE,
+    fmi3SetFloat64: fmi3SetFloat64TYPE,
+    fmi3GetInt32: fmi3GetInt32TYPE,
+    fmi3SetInt32: fmi3SetInt32TYPE,
+    fmi3GetBoolean: fmi3GetBooleanTYPE,
+    fmi3SetBoolean: fmi3SetBooleanTYPE,
+    fmi3GetFMUState: fmi3GetFMUStateTYPE,
+    fmi3SetFMUState: fmi3SetFMUStateTYPE,
+    fmi3FreeFMUState: fmi3GetFMUStateTYPE,
+    fmi3SerializedFMUStateSize: fmi3SerializedFMUStateSizeTYPE,
+    fmi3SerializeFMUState: fmi3SerializeFMUStateTYPE,
+    fmi3DeserializeFMUState: fmi3DeserializeFMUStateTYPE,
+    fmi3DoStep: fmi3DoStepTYPE,
+} }
+
+/// The functions of the FMU's FMI version.
+pub enum Api {
+    Fmi2(Functions2),
+    Fmi3(Functions3),
 }
 
 /// A loaded FMU: unzipped folder, model description, library handle and functions.
@@ -299,7 +347,7 @@ pub struct Fmu {
     pub path: PathBuf,
     pub unzipped: Unzipped,
     lib: *mut c_void,
-    pub f: Functions,
+    pub api: Api,
 }
 
 // SAFETY: the library handle is only used to close the library on drop; FMI functions of
@@ -319,16 +367,12 @@ impl Fmu {
             .cs_model_identifier
             .clone()
             .expect("checked by unzip");
-        let so = unzipped
-            .dir
-            .0
-            .join("binaries")
-            .join("linux64")
-            .join(format!("{id}.so"));
+        let folder = platform_folder(&unzipped.md);
+        let so = unzipped.dir.0.join(folder).join(format!("{id}.so"));
         if !so.exists() {
             return Err(fmu_err(
                 path,
-                format!("no binary binaries/linux64/{id}.so for this platform"),
+                format!("no binary {folder}/{id}.so for this platform"),
             ));
         }
         let c = CString::new(so.to_string_lossy().into_owned())
@@ -351,7 +395,12 @@ impl Fmu {
             ));
         }
         // SAFETY: lib is a live handle.
-        let f = match unsafe { Functions::resolve(lib, path) } {
+        let resolved = if unzipped.md.fmi_version == "3.0" {
+            unsafe { Functions3::resolve(lib, path) }.map(Api::Fmi3)
+        } else {
+            unsafe { Functions2::resolve(lib, path) }.map(Api::Fmi2)
+        };
+        let api = match resolved {
             Ok(f) => f,
             Err(e) => {
                 // SAFETY: lib is a live handle, closed once.
@@ -363,7 +412,7 @@ impl Fmu {
             path: path.to_path_buf(),
             unzipped,
             lib,
-            f,
+            api,
         })
     }
 
@@ -372,9 +421,16 @@ impl Fmu {
     }
 
     /// `file:///…/resources` of the unzipped FMU, percent-encoded as RFC 3986 and FMPy do
-    /// (a `%` or a space in the temporary folder's path survives the importer's decoding).
+    /// (a `%` or a space in the temporary folder's path survives the importer's decoding):
+    /// FMI 2.0's `fmuResourceLocation`.
     pub fn resource_uri(&self) -> String {
         file_uri(&self.unzipped.dir.0.join("resources"))
+    }
+
+    /// The path of the unzipped FMU's `resources/` folder with a trailing separator: FMI
+    /// 3.0's `resourcePath`.
+    pub fn resource_path(&self) -> String {
+        format!("{}/", self.unzipped.dir.0.join("resources").display())
     }
 }
 

@@ -1,9 +1,11 @@
-//! A safe handle on one FMU instance: every call checks the status and turns an error into
-//! an [`Error::Call`] that names the instance, the function and the FMU's last message.
+//! A safe handle on one FMU instance of either FMI version: every call checks the status and
+//! turns an error into an [`Error::Call`] that names the instance, the function and the
+//! FMU's last message. The master sees one API; the version shows only in the function
+//! names of the messages.
 
 use crate::error::{Error, Result};
-use crate::fmu::Fmu;
-use fmi2::types::*;
+use crate::fmu::{Api, Fmu};
+use fmi2::types::{fmi2CallbackFunctions, fmi2CoSimulation};
 use std::ffi::{CStr, CString, c_char, c_int, c_void};
 use std::sync::{Arc, Mutex};
 
@@ -11,6 +13,8 @@ use std::sync::{Arc, Mutex};
 /// and all of them in a log file when one is set.
 #[derive(Default)]
 struct LogState {
+    /// The instance's name, for the log file (FMI 3.0's callback does not pass it).
+    name: String,
     tail: std::collections::VecDeque<String>,
     /// The log file: its path, and the file once the first message came.
     path: Option<std::path::PathBuf>,
@@ -99,7 +103,12 @@ unsafe extern "C" fn cosim_log_text(
     };
     let line = format!("[{status}] [{}] {}", c_str(category), c_str(message));
     if let Ok(mut l) = log.lock() {
-        l.write(&format!("{}: {line}\n", c_str(name)));
+        let name = if name.is_null() {
+            l.name.clone()
+        } else {
+            c_str(name)
+        };
+        l.write(&format!("{name}: {line}\n"));
         if l.tail.len() == TAIL {
             l.tail.pop_front();
         }
@@ -107,26 +116,44 @@ unsafe extern "C" fn cosim_log_text(
     }
 }
 
+/// FMI 3.0's logger (not variadic: the message is text).
+///
+/// # Safety
+/// As [`cosim_log_text`].
+unsafe extern "C" fn cosim_log3(
+    env: *mut c_void,
+    status: c_int,
+    category: *const c_char,
+    message: *const c_char,
+) {
+    // SAFETY: contract of the function.
+    unsafe { cosim_log_text(env, std::ptr::null(), status, category, message) }
+}
+
 pub struct Instance {
     pub name: String,
     pub fmu: Arc<Fmu>,
-    c: fmi2Component,
+    c: *mut c_void,
     log: Box<Log>,
-    _callbacks: Box<fmi2CallbackFunctions>,
+    /// FMI 2.0's callback struct, which must outlive the instance.
+    _callbacks: Option<Box<fmi2CallbackFunctions>>,
+    /// FMI 3.0 takes the start time with Initialization Mode, FMI 2.0 before it.
+    start_time: f64,
 }
 
 // SAFETY: an instance is driven from one thread at a time (FMI's rule); the FMU declares
 // canBeInstantiatedOnlyOncePerProcess=false, checked at instantiation.
 unsafe impl Send for Instance {}
 
-fn status_name(s: c_int) -> String {
+/// The status `s` as the FMI version `prefix` ("fmi2", "fmi3") names it.
+fn status_name(prefix: &str, s: c_int) -> String {
     match s {
-        0 => "fmi2OK".into(),
-        1 => "fmi2Warning".into(),
-        2 => "fmi2Discard".into(),
-        3 => "fmi2Error".into(),
-        4 => "fmi2Fatal".into(),
-        5 => "fmi2Pending".into(),
+        0 => format!("{prefix}OK"),
+        1 => format!("{prefix}Warning"),
+        2 => format!("{prefix}Discard"),
+        3 => format!("{prefix}Error"),
+        4 => format!("{prefix}Fatal"),
+        5 if prefix == "fmi2" => "fmi2Pending".into(),
         _ => format!("an invalid status {s}"),
     }
 }
@@ -142,18 +169,15 @@ fn last_message(log: &Log) -> String {
 
 impl Instance {
     pub fn new(fmu: Arc<Fmu>, name: &str) -> Result<Instance> {
-        let log: Box<Log> = Box::new(Mutex::new(LogState::default()));
-        let callbacks = Box::new(fmi2CallbackFunctions {
-            logger: Some(cosim_logger),
-            componentEnvironment: &*log as *const Log as *mut c_void,
-            ..fmi2CallbackFunctions::NONE
-        });
+        let log: Box<Log> = Box::new(Mutex::new(LogState {
+            name: name.to_string(),
+            ..LogState::default()
+        }));
+        let env = &*log as *const Log as *mut c_void;
         let cname = CString::new(name)
             .map_err(|_| Error::Io(format!("instance name '{name}' contains NUL")))?;
-        let guid = CString::new(fmu.md().guid.clone())
-            .map_err(|_| Error::Io("GUID contains NUL".into()))?;
-        let res = CString::new(fmu.resource_uri())
-            .map_err(|_| Error::Io("resource path contains NUL".into()))?;
+        let token = CString::new(fmu.md().guid.clone())
+            .map_err(|_| Error::Io("GUID or instantiation token contains NUL".into()))?;
         // Warnings and errors reach the log (the tail and the log file) where the FMU
         // declares categories for them: instantiated with logging off, then those categories
         // switched on by name, nothing else.
@@ -164,28 +188,69 @@ impl Instance {
             .filter(|c| LOGGED_CATEGORIES.contains(&c.as_str()))
             .filter_map(|c| CString::new(c.as_str()).ok())
             .collect();
-        // SAFETY: valid C strings and callbacks that outlive the instance.
-        let c = unsafe {
-            (fmu.f.fmi2Instantiate)(
-                cname.as_ptr(),
-                fmi2CoSimulation,
-                guid.as_ptr(),
-                res.as_ptr(),
-                &*callbacks,
-                0,
-                0,
-            )
+        let names: Vec<*const c_char> = wanted.iter().map(|c| c.as_ptr()).collect();
+        let mut callbacks = None;
+        let (c, function) = match &fmu.api {
+            Api::Fmi2(f) => {
+                let cb = Box::new(fmi2CallbackFunctions {
+                    logger: Some(cosim_logger),
+                    componentEnvironment: env,
+                    ..fmi2CallbackFunctions::NONE
+                });
+                let res = CString::new(fmu.resource_uri())
+                    .map_err(|_| Error::Io("resource path contains NUL".into()))?;
+                // SAFETY: valid C strings and callbacks that outlive the instance.
+                let c = unsafe {
+                    (f.fmi2Instantiate)(
+                        cname.as_ptr(),
+                        fmi2CoSimulation,
+                        token.as_ptr(),
+                        res.as_ptr(),
+                        &*cb,
+                        0,
+                        0,
+                    )
+                };
+                if !c.is_null() && !names.is_empty() {
+                    // SAFETY: a live instance and an array of valid C strings.
+                    unsafe { (f.fmi2SetDebugLogging)(c, 1, names.len(), names.as_ptr()) };
+                }
+                callbacks = Some(cb);
+                (c, "fmi2Instantiate")
+            }
+            Api::Fmi3(f) => {
+                let res = CString::new(fmu.resource_path())
+                    .map_err(|_| Error::Io("resource path contains NUL".into()))?;
+                // SAFETY: valid C strings and a logger whose environment outlives the
+                // instance; no intermediate variables, no Event Mode, no early return.
+                let c = unsafe {
+                    (f.fmi3InstantiateCoSimulation)(
+                        cname.as_ptr(),
+                        token.as_ptr(),
+                        res.as_ptr(),
+                        0,
+                        0,
+                        0,
+                        0,
+                        std::ptr::null(),
+                        0,
+                        env,
+                        Some(cosim_log3),
+                        None,
+                    )
+                };
+                if !c.is_null() && !names.is_empty() {
+                    // SAFETY: a live instance and an array of valid C strings.
+                    unsafe { (f.fmi3SetDebugLogging)(c, 1, names.len(), names.as_ptr()) };
+                }
+                (c, "fmi3InstantiateCoSimulation")
+            }
         };
-        if !c.is_null() && !wanted.is_empty() {
-            let names: Vec<*const c_char> = wanted.iter().map(|c| c.as_ptr()).collect();
-            // SAFETY: a live instance and an array of valid C strings.
-            unsafe { (fmu.f.fmi2SetDebugLogging)(c, 1, names.len(), names.as_ptr()) };
-        }
         // No instance: nothing to free.
         if c.is_null() {
             return Err(Error::Call {
                 instance: name.to_string(),
-                function: "fmi2Instantiate",
+                function,
                 status: "NULL".into(),
                 log: last_message(&log),
             });
@@ -196,6 +261,7 @@ impl Instance {
             c,
             log,
             _callbacks: callbacks,
+            start_time: 0.0,
         })
     }
 
@@ -213,80 +279,177 @@ impl Instance {
         }
     }
 
-    /// Success is fmi2OK or fmi2Warning; any other status, valid or not, is a failure.
+    /// Success is OK or Warning; any other status, valid or not, is a failure.
     fn check(&self, function: &'static str, status: c_int) -> Result<()> {
-        if status == fmi2OK || status == fmi2Warning {
+        if status == 0 || status == 1 {
             Ok(())
         } else {
             Err(Error::Call {
                 instance: self.name.clone(),
                 function,
-                status: status_name(status),
+                status: status_name(&function[..4], status),
                 log: self.last_message(),
             })
         }
     }
 
+    /// The experiment's start time: FMI 2.0 is told now, FMI 3.0 when Initialization Mode
+    /// is entered.
     pub fn setup_experiment(&mut self, start: f64) -> Result<()> {
-        // SAFETY: a live instance.
-        let s = unsafe { (self.fmu.f.fmi2SetupExperiment)(self.c, 0, 0.0, start, 0, 0.0) };
-        self.check("fmi2SetupExperiment", s)
+        self.start_time = start;
+        match &self.fmu.api {
+            // SAFETY: a live instance.
+            Api::Fmi2(f) => {
+                let s = unsafe { (f.fmi2SetupExperiment)(self.c, 0, 0.0, start, 0, 0.0) };
+                self.check("fmi2SetupExperiment", s)
+            }
+            Api::Fmi3(_) => Ok(()),
+        }
     }
     pub fn enter_initialization_mode(&mut self) -> Result<()> {
-        // SAFETY: a live instance.
-        let s = unsafe { (self.fmu.f.fmi2EnterInitializationMode)(self.c) };
-        self.check("fmi2EnterInitializationMode", s)
+        // SAFETY (both arms): a live instance.
+        let (function, s) = match &self.fmu.api {
+            Api::Fmi2(f) => ("fmi2EnterInitializationMode", unsafe {
+                (f.fmi2EnterInitializationMode)(self.c)
+            }),
+            Api::Fmi3(f) => ("fmi3EnterInitializationMode", unsafe {
+                (f.fmi3EnterInitializationMode)(self.c, 0, 0.0, self.start_time, 0, 0.0)
+            }),
+        };
+        self.check(function, s)
     }
     pub fn exit_initialization_mode(&mut self) -> Result<()> {
-        // SAFETY: a live instance.
-        let s = unsafe { (self.fmu.f.fmi2ExitInitializationMode)(self.c) };
-        self.check("fmi2ExitInitializationMode", s)
+        // SAFETY (both arms): a live instance.
+        let (function, s) = match &self.fmu.api {
+            Api::Fmi2(f) => ("fmi2ExitInitializationMode", unsafe {
+                (f.fmi2ExitInitializationMode)(self.c)
+            }),
+            Api::Fmi3(f) => ("fmi3ExitInitializationMode", unsafe {
+                (f.fmi3ExitInitializationMode)(self.c)
+            }),
+        };
+        self.check(function, s)
     }
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<()> {
         assert_eq!(vrs.len(), values.len());
-        // SAFETY: matching lengths.
-        let s =
-            unsafe { (self.fmu.f.fmi2SetReal)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
-        self.check("fmi2SetReal", s)
+        let (c, n) = (self.c, vrs.len());
+        // SAFETY (both arms): matching lengths.
+        let (function, s) = match &self.fmu.api {
+            Api::Fmi2(f) => ("fmi2SetReal", unsafe {
+                (f.fmi2SetReal)(c, vrs.as_ptr(), n, values.as_ptr())
+            }),
+            Api::Fmi3(f) => ("fmi3SetFloat64", unsafe {
+                (f.fmi3SetFloat64)(c, vrs.as_ptr(), n, values.as_ptr(), n)
+            }),
+        };
+        self.check(function, s)
     }
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<()> {
         assert_eq!(vrs.len(), out.len());
-        // SAFETY: matching lengths.
-        let s =
-            unsafe { (self.fmu.f.fmi2GetReal)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
-        self.check("fmi2GetReal", s)
+        let (c, n) = (self.c, vrs.len());
+        // SAFETY (both arms): matching lengths.
+        let (function, s) = match &self.fmu.api {
+            Api::Fmi2(f) => ("fmi2GetReal", unsafe {
+                (f.fmi2GetReal)(c, vrs.as_ptr(), n, out.as_mut_ptr())
+            }),
+            Api::Fmi3(f) => ("fmi3GetFloat64", unsafe {
+                (f.fmi3GetFloat64)(c, vrs.as_ptr(), n, out.as_mut_ptr(), n)
+            }),
+        };
+        self.check(function, s)
     }
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<()> {
         assert_eq!(vrs.len(), values.len());
-        // SAFETY: matching lengths.
-        let s = unsafe {
-            (self.fmu.f.fmi2SetInteger)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr())
+        let (c, n) = (self.c, vrs.len());
+        // SAFETY (both arms): matching lengths.
+        let (function, s) = match &self.fmu.api {
+            Api::Fmi2(f) => ("fmi2SetInteger", unsafe {
+                (f.fmi2SetInteger)(c, vrs.as_ptr(), n, values.as_ptr())
+            }),
+            Api::Fmi3(f) => ("fmi3SetInt32", unsafe {
+                (f.fmi3SetInt32)(c, vrs.as_ptr(), n, values.as_ptr(), n)
+            }),
         };
-        self.check("fmi2SetInteger", s)
+        self.check(function, s)
     }
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<()> {
         assert_eq!(vrs.len(), out.len());
-        // SAFETY: matching lengths.
-        let s = unsafe {
-            (self.fmu.f.fmi2GetInteger)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr())
+        let (c, n) = (self.c, vrs.len());
+        // SAFETY (both arms): matching lengths.
+        let (function, s) = match &self.fmu.api {
+            Api::Fmi2(f) => ("fmi2GetInteger", unsafe {
+                (f.fmi2GetInteger)(c, vrs.as_ptr(), n, out.as_mut_ptr())
+            }),
+            Api::Fmi3(f) => ("fmi3GetInt32", unsafe {
+                (f.fmi3GetInt32)(c, vrs.as_ptr(), n, out.as_mut_ptr(), n)
+            }),
         };
-        self.check("fmi2GetInteger", s)
+        self.check(function, s)
     }
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<()> {
-        let v: Vec<c_int> = values.iter().map(|&b| c_int::from(b)).collect();
-        // SAFETY: matching lengths.
-        let s = unsafe { (self.fmu.f.fmi2SetBoolean)(self.c, vrs.as_ptr(), vrs.len(), v.as_ptr()) };
-        self.check("fmi2SetBoolean", s)
+        assert_eq!(vrs.len(), values.len());
+        let (c, n) = (self.c, vrs.len());
+        // SAFETY (both arms): matching lengths (FMI 2.0's boolean is an int, FMI 3.0's a
+        // C bool).
+        let (function, s) = match &self.fmu.api {
+            Api::Fmi2(f) => {
+                let v: Vec<c_int> = values.iter().map(|&b| c_int::from(b)).collect();
+                ("fmi2SetBoolean", unsafe {
+                    (f.fmi2SetBoolean)(c, vrs.as_ptr(), n, v.as_ptr())
+                })
+            }
+            Api::Fmi3(f) => {
+                let v: Vec<u8> = values.iter().map(|&b| u8::from(b)).collect();
+                ("fmi3SetBoolean", unsafe {
+                    (f.fmi3SetBoolean)(c, vrs.as_ptr(), n, v.as_ptr(), n)
+                })
+            }
+        };
+        self.check(function, s)
     }
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<()> {
-        // SAFETY: a live instance.
-        let s = unsafe { (self.fmu.f.fmi2DoStep)(self.c, t, h, 1) };
-        self.check("fmi2DoStep", s)
+        let c = self.c;
+        // SAFETY (both arms): a live instance and valid output pointers.
+        let (function, s) = match &self.fmu.api {
+            Api::Fmi2(f) => ("fmi2DoStep", unsafe { (f.fmi2DoStep)(c, t, h, 1) }),
+            Api::Fmi3(f) => {
+                let (mut event, mut terminate, mut early, mut last) = (0u8, 0u8, 0u8, 0.0);
+                let s = unsafe {
+                    (f.fmi3DoStep)(
+                        c,
+                        t,
+                        h,
+                        1,
+                        &mut event,
+                        &mut terminate,
+                        &mut early,
+                        &mut last,
+                    )
+                };
+                // This master handles no events and no early return: an FMU that asks for
+                // them has not taken the step it was given.
+                if s == fmi3::types::fmi3OK && (event != 0 || early != 0 || terminate != 0) {
+                    return Err(Error::Call {
+                        instance: self.name.clone(),
+                        function: "fmi3DoStep",
+                        status: format!(
+                            "eventHandlingNeeded={event} terminateSimulation={terminate} earlyReturn={early} (lastSuccessfulTime {last}): this master handles no events"
+                        ),
+                        log: self.last_message(),
+                    });
+                }
+                ("fmi3DoStep", s)
+            }
+        };
+        self.check(function, s)
     }
     pub fn terminate(&mut self) -> Result<()> {
-        // SAFETY: a live instance.
-        let s = unsafe { (self.fmu.f.fmi2Terminate)(self.c) };
-        self.check("fmi2Terminate", s)
+        // SAFETY (both arms): a live instance.
+        let (function, s) = match &self.fmu.api {
+            Api::Fmi2(f) => ("fmi2Terminate", unsafe { (f.fmi2Terminate)(self.c) }),
+            Api::Fmi3(f) => ("fmi3Terminate", unsafe { (f.fmi3Terminate)(self.c) }),
+        };
+        self.check(function, s)
     }
 }
 
@@ -294,6 +457,9 @@ impl Drop for Instance {
     fn drop(&mut self) {
         // SAFETY: the instance is live and freed once; the FMU (and library) outlives it
         // through the Arc.
-        unsafe { (self.fmu.f.fmi2FreeInstance)(self.c) };
+        match &self.fmu.api {
+            Api::Fmi2(f) => unsafe { (f.fmi2FreeInstance)(self.c) },
+            Api::Fmi3(f) => unsafe { (f.fmi3FreeInstance)(self.c) },
+        }
     }
 }

@@ -97,8 +97,14 @@ fn catch_stop_signals() {
 fn info(path: &Path) -> Result<(), Error> {
     let md = &cosim::fmu::read_model_description(path)?;
     out!("model       {}\n", md.model_name);
+    out!("fmiVersion  {}\n", md.fmi_version);
     out!("description {}\n", md.description);
-    out!("guid        {}\n", md.guid);
+    let token = if md.fmi_version == "3.0" {
+        "token"
+    } else {
+        "guid"
+    };
+    out!("{token:<11} {}\n", md.guid);
     out!(
         "identifier  {}\n",
         md.cs_model_identifier.clone().unwrap_or_default()

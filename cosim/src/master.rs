@@ -296,6 +296,15 @@ impl System {
                 format!("'{}' has no variable '{v}' ({})", i, md.model_name),
             )
         })?;
+        if sv.array {
+            return Err(scenario_err(
+                sp,
+                format!(
+                    "'{}' is an array, only scalar variables can be connected or recorded",
+                    text.trim()
+                ),
+            ));
+        }
         if sv.kind != Kind::Real {
             return Err(scenario_err(
                 sp,

@@ -1,5 +1,7 @@
-//! The parts of an FMI 2.0 modelDescription.xml a co-simulation master needs, read with
-//! quick-xml.
+//! The parts of an FMI 2.0 or 3.0 modelDescription.xml a co-simulation master needs, read
+//! with quick-xml, into one shape: FMI 3.0's `Float64`, `Int32`, `Boolean` variables are the
+//! master's reals, integers and booleans (FMI 2.0's `Real`, `Integer`, `Boolean`), its
+//! `instantiationToken` is the `guid`.
 
 use quick_xml::Reader;
 use quick_xml::events::{BytesStart, Event};
@@ -11,6 +13,9 @@ pub enum Kind {
     Boolean,
     String,
     Enumeration,
+    /// An FMI 3.0 type this master does not exchange (Float32, the other integer widths,
+    /// Binary, Clock).
+    Other,
 }
 
 /// One `Unit` of `UnitDefinitions`: its SI base-unit exponents (kg, m, s, A, K, mol, cd,
@@ -36,12 +41,15 @@ pub struct ScalarVariable {
     pub start: Option<String>,
     pub unit: Option<String>,
     pub description: String,
+    /// An FMI 3.0 array (it has `Dimension` elements): the master exchanges scalars only.
+    pub array: bool,
 }
 
 #[derive(Debug, Clone)]
 pub struct ModelDescription {
     pub fmi_version: String,
     pub model_name: String,
+    /// FMI 2.0's `guid` or FMI 3.0's `instantiationToken`.
     pub guid: String,
     pub description: String,
     /// `modelIdentifier` of the CoSimulation element, if the FMU supports co-simulation.
@@ -82,6 +90,9 @@ pub fn parse(xml: &str) -> Result<ModelDescription, String> {
     let mut r = Reader::from_str(xml);
     let mut md: Option<ModelDescription> = None;
     let mut current: Option<ScalarVariable> = None;
+    // Inside ModelVariables of an FMI 3.0 description, where the type elements are the
+    // variables.
+    let mut variables3 = false;
     loop {
         let ev = r
             .read_event()
@@ -89,7 +100,14 @@ pub fn parse(xml: &str) -> Result<ModelDescription, String> {
         let (e, empty) = match &ev {
             Event::Start(e) => (e, false),
             Event::Empty(e) => (e, true),
-            Event::End(e) if e.name().as_ref() == b"ScalarVariable" => {
+            Event::End(e) if e.name().as_ref() == b"ModelVariables" => {
+                variables3 = false;
+                continue;
+            }
+            Event::End(e)
+                if e.name().as_ref() == b"ScalarVariable"
+                    || (variables3 && kind3(e.name().as_ref()).is_some()) =>
+            {
                 if let (Some(m), Some(v)) = (md.as_mut(), current.take()) {
                     m.variables.push(v);
                 }
@@ -98,12 +116,35 @@ pub fn parse(xml: &str) -> Result<ModelDescription, String> {
             Event::Eof => break,
             _ => continue,
         };
+        if variables3 {
+            if let Some(kind) = kind3(e.name().as_ref()) {
+                let v = variable(e, kind)?;
+                match (empty, md.as_mut()) {
+                    (true, Some(m)) => m.variables.push(v),
+                    _ => current = Some(v),
+                }
+                continue;
+            }
+            if e.name().as_ref() == b"Dimension" {
+                if let Some(v) = current.as_mut() {
+                    v.array = true;
+                }
+                continue;
+            }
+        }
         match e.name().as_ref() {
             b"fmiModelDescription" => {
+                let version = attr(e, "fmiVersion")?.unwrap_or_default();
+                let token = if version == "3.0" {
+                    attr(e, "instantiationToken")?
+                        .ok_or("fmiModelDescription has no instantiationToken")?
+                } else {
+                    attr(e, "guid")?.ok_or("fmiModelDescription has no guid")?
+                };
                 md = Some(ModelDescription {
-                    fmi_version: attr(e, "fmiVersion")?.unwrap_or_default(),
+                    fmi_version: version,
                     model_name: attr(e, "modelName")?.unwrap_or_default(),
-                    guid: attr(e, "guid")?.ok_or("fmiModelDescription has no guid")?,
+                    guid: token,
                     description: attr(e, "description")?.unwrap_or_default(),
                     cs_model_identifier: None,
                     can_handle_variable_step: false,
@@ -167,22 +208,11 @@ pub fn parse(xml: &str) -> Result<ModelDescription, String> {
                     .ok_or("DefaultExperiment outside fmiModelDescription")?;
                 m.default_step = attr(e, "stepSize")?.and_then(|s| s.parse().ok());
             }
+            b"ModelVariables" => {
+                variables3 = !empty && md.as_ref().is_some_and(|m| m.fmi_version == "3.0");
+            }
             b"ScalarVariable" => {
-                let name = attr(e, "name")?.ok_or("ScalarVariable without name")?;
-                let vr = attr(e, "valueReference")?
-                    .ok_or_else(|| format!("variable '{name}' has no valueReference"))?;
-                let sv = ScalarVariable {
-                    value_reference: vr
-                        .parse()
-                        .map_err(|_| format!("variable '{name}': bad valueReference '{vr}'"))?,
-                    name,
-                    kind: Kind::Real,
-                    causality: attr(e, "causality")?.unwrap_or_else(|| "local".into()),
-                    variability: attr(e, "variability")?.unwrap_or_else(|| "continuous".into()),
-                    start: None,
-                    unit: None,
-                    description: attr(e, "description")?.unwrap_or_default(),
-                };
+                let sv = variable(e, Kind::Real)?;
                 if empty {
                     return Err(format!("variable '{}' has no type element", sv.name));
                 }
@@ -205,15 +235,59 @@ pub fn parse(xml: &str) -> Result<ModelDescription, String> {
         }
     }
     let md = md.ok_or("no fmiModelDescription element")?;
-    unique(&md.variables)?;
+    unique(&md.variables, md.fmi_version == "3.0")?;
     Ok(md)
+}
+
+/// The master's kind of an FMI 3.0 variable element, `None` for an element that is no
+/// variable.
+fn kind3(tag: &[u8]) -> Option<Kind> {
+    Some(match tag {
+        b"Float64" => Kind::Real,
+        b"Int32" => Kind::Integer,
+        b"Boolean" => Kind::Boolean,
+        b"String" => Kind::String,
+        b"Enumeration" => Kind::Enumeration,
+        b"Float32" | b"Int8" | b"UInt8" | b"Int16" | b"UInt16" | b"UInt32" | b"Int64"
+        | b"UInt64" | b"Binary" | b"Clock" => Kind::Other,
+        _ => return None,
+    })
+}
+
+/// A variable from the attributes of FMI 2.0's `ScalarVariable` (its type element fills in
+/// kind, start and unit) or of FMI 3.0's type element (which carries them).
+fn variable(e: &BytesStart, kind: Kind) -> Result<ScalarVariable, String> {
+    let name = attr(e, "name")?.ok_or("a variable without name")?;
+    let vr = attr(e, "valueReference")?
+        .ok_or_else(|| format!("variable '{name}' has no valueReference"))?;
+    Ok(ScalarVariable {
+        value_reference: vr
+            .parse()
+            .map_err(|_| format!("variable '{name}': bad valueReference '{vr}'"))?,
+        kind,
+        causality: attr(e, "causality")?.unwrap_or_else(|| "local".into()),
+        variability: attr(e, "variability")?.unwrap_or_else(|| {
+            if kind == Kind::Real {
+                "continuous"
+            } else {
+                "discrete"
+            }
+            .into()
+        }),
+        start: attr(e, "start")?,
+        unit: attr(e, "unit")?,
+        description: attr(e, "description")?.unwrap_or_default(),
+        array: false,
+        name,
+    })
 }
 
 /// Each variable's name must be its own (the master addresses variables by name). Variables
 /// sharing a value reference within a base type (Integer and Enumeration share theirs) are
 /// FMI 2.0 aliases of one value and are honoured, unless they declare different start
-/// values (FMI 2.0 allows one start per alias set).
-fn unique(variables: &[ScalarVariable]) -> Result<(), String> {
+/// values (FMI 2.0 allows one start per alias set). FMI 3.0 value references are unique
+/// (`fmi3`): a shared one is refused.
+fn unique(variables: &[ScalarVariable], fmi3: bool) -> Result<(), String> {
     let mut names = std::collections::HashSet::new();
     let mut sets: std::collections::HashMap<(Kind, u32), &ScalarVariable> =
         std::collections::HashMap::new();
@@ -222,9 +296,16 @@ fn unique(variables: &[ScalarVariable]) -> Result<(), String> {
             return Err(format!("variable '{}' is declared twice", v.name));
         }
         let base = match v.kind {
+            _ if fmi3 => Kind::Real,
             Kind::Enumeration => Kind::Integer,
             k => k,
         };
+        if fmi3 && sets.contains_key(&(base, v.value_reference)) {
+            return Err(format!(
+                "valueReference {} of '{}' is declared twice (FMI 3.0 value references are unique)",
+                v.value_reference, v.name
+            ));
+        }
         match sets.get(&(base, v.value_reference)) {
             Some(other) if other.start.is_some() && v.start.is_some() && other.start != v.start => {
                 return Err(format!(

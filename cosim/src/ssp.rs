@@ -65,6 +65,7 @@ fn type_name(kind: Kind) -> &'static str {
         Kind::Boolean => "ssc:Boolean",
         Kind::String => "ssc:String",
         Kind::Enumeration => "ssc:Enumeration",
+        Kind::Other => unreachable!("skipped: SSP 1.0 connectors have no such type"),
     }
 }
 
@@ -179,7 +180,12 @@ pub fn write(
             ],
         )?;
         open(&mut w, "ssd:Connectors", &[])?;
-        for v in &md.variables {
+        // FMI 3.0's other types and arrays have no SSP 1.0 connector type.
+        for v in md
+            .variables
+            .iter()
+            .filter(|v| v.kind != Kind::Other && !v.array)
+        {
             let kind = match v.causality.as_str() {
                 "output" => "output",
                 "input" if connected.contains(&(inst.name.clone(), v.name.clone())) => "input",

@@ -95,3 +95,70 @@ impl fmi2CallbackFunctions {
 pub const FMI_VERSION: &std::ffi::CStr = c"2.0";
 /// The platform string returned by `fmi2GetTypesPlatform`.
 pub const TYPES_PLATFORM: &std::ffi::CStr = c"default";
+
+/// The function-pointer types of the 34 functions (`fmi2FunctionTypes.h`): the exporter's
+/// signatures are checked against them in [`crate::export_fmu!`], and the importer in
+/// `cosim` loads the functions as these types.
+pub mod functions {
+    use super::*;
+    type C = fmi2Component;
+    type Vr = *const fmi2ValueReference;
+    pub type fmi2GetTypesPlatformTYPE = unsafe extern "C" fn() -> *const c_char;
+    pub type fmi2GetVersionTYPE = unsafe extern "C" fn() -> *const c_char;
+    pub type fmi2SetDebugLoggingTYPE =
+        unsafe extern "C" fn(C, fmi2Boolean, usize, *const fmi2String) -> fmi2Status;
+    pub type fmi2InstantiateTYPE = unsafe extern "C" fn(
+        fmi2String,
+        fmi2Type,
+        fmi2String,
+        fmi2String,
+        *const fmi2CallbackFunctions,
+        fmi2Boolean,
+        fmi2Boolean,
+    ) -> C;
+    pub type fmi2FreeInstanceTYPE = unsafe extern "C" fn(C);
+    pub type fmi2SetupExperimentTYPE =
+        unsafe extern "C" fn(C, fmi2Boolean, f64, f64, fmi2Boolean, f64) -> fmi2Status;
+    /// `fmi2EnterInitializationMode`, `fmi2ExitInitializationMode`, `fmi2Terminate`,
+    /// `fmi2Reset`, `fmi2CancelStep`.
+    pub type fmi2ComponentTYPE = unsafe extern "C" fn(C) -> fmi2Status;
+    pub type fmi2GetRealTYPE = unsafe extern "C" fn(C, Vr, usize, *mut fmi2Real) -> fmi2Status;
+    pub type fmi2GetIntegerTYPE =
+        unsafe extern "C" fn(C, Vr, usize, *mut fmi2Integer) -> fmi2Status;
+    pub type fmi2GetBooleanTYPE =
+        unsafe extern "C" fn(C, Vr, usize, *mut fmi2Boolean) -> fmi2Status;
+    pub type fmi2GetStringTYPE = unsafe extern "C" fn(C, Vr, usize, *mut fmi2String) -> fmi2Status;
+    pub type fmi2SetRealTYPE = unsafe extern "C" fn(C, Vr, usize, *const fmi2Real) -> fmi2Status;
+    pub type fmi2SetIntegerTYPE =
+        unsafe extern "C" fn(C, Vr, usize, *const fmi2Integer) -> fmi2Status;
+    pub type fmi2SetBooleanTYPE =
+        unsafe extern "C" fn(C, Vr, usize, *const fmi2Boolean) -> fmi2Status;
+    pub type fmi2SetStringTYPE =
+        unsafe extern "C" fn(C, Vr, usize, *const fmi2String) -> fmi2Status;
+    /// `fmi2GetFMUstate`, `fmi2FreeFMUstate`.
+    pub type fmi2GetFMUstateTYPE = unsafe extern "C" fn(C, *mut fmi2FMUstate) -> fmi2Status;
+    pub type fmi2SetFMUstateTYPE = unsafe extern "C" fn(C, fmi2FMUstate) -> fmi2Status;
+    pub type fmi2SerializedFMUstateSizeTYPE =
+        unsafe extern "C" fn(C, fmi2FMUstate, *mut usize) -> fmi2Status;
+    pub type fmi2SerializeFMUstateTYPE =
+        unsafe extern "C" fn(C, fmi2FMUstate, *mut fmi2Byte, usize) -> fmi2Status;
+    pub type fmi2DeSerializeFMUstateTYPE =
+        unsafe extern "C" fn(C, *const fmi2Byte, usize, *mut fmi2FMUstate) -> fmi2Status;
+    pub type fmi2GetDirectionalDerivativeTYPE =
+        unsafe extern "C" fn(C, Vr, usize, Vr, usize, *const fmi2Real, *mut fmi2Real) -> fmi2Status;
+    pub type fmi2SetRealInputDerivativesTYPE =
+        unsafe extern "C" fn(C, Vr, usize, *const fmi2Integer, *const fmi2Real) -> fmi2Status;
+    pub type fmi2GetRealOutputDerivativesTYPE =
+        unsafe extern "C" fn(C, Vr, usize, *const fmi2Integer, *mut fmi2Real) -> fmi2Status;
+    pub type fmi2DoStepTYPE = unsafe extern "C" fn(C, f64, f64, fmi2Boolean) -> fmi2Status;
+    pub type fmi2GetStatusTYPE =
+        unsafe extern "C" fn(C, fmi2StatusKind, *mut fmi2Status) -> fmi2Status;
+    pub type fmi2GetRealStatusTYPE =
+        unsafe extern "C" fn(C, fmi2StatusKind, *mut fmi2Real) -> fmi2Status;
+    pub type fmi2GetIntegerStatusTYPE =
+        unsafe extern "C" fn(C, fmi2StatusKind, *mut fmi2Integer) -> fmi2Status;
+    pub type fmi2GetBooleanStatusTYPE =
+        unsafe extern "C" fn(C, fmi2StatusKind, *mut fmi2Boolean) -> fmi2Status;
+    pub type fmi2GetStringStatusTYPE =
+        unsafe extern "C" fn(C, fmi2StatusKind, *mut fmi2String) -> fmi2Status;
+}
