@@ -128,7 +128,7 @@
     <ScalarVariable name="h_as" valueReference="10" description="Air spring and secondary vertical damper height above rail. [S]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.00076" max="760.0" start="0.76"/>
     </ScalarVariable>
-    <ScalarVariable name="h_p" valueReference="11" description="Primary coil spring top / damper height above rail. [E] vehicle-model.md" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="h_p" valueReference="11" description="Primary coil spring top / damper height above rail. [E] docs/formulation.md" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.00078" max="780.0" start="0.78"/>
     </ScalarVariable>
     <ScalarVariable name="x_arm" valueReference="12" description="Longitudinal offset of the primary arm node from the axle, towards the bogie centre. [E]" causality="parameter" variability="fixed" initial="exact">
@@ -290,7 +290,7 @@
     <ScalarVariable name="c_h" valueReference="64" description="Gearbox hanger rod damping. [E]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0.0" max="10000000.0" start="10000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="k_gw" valueReference="65" description="Gear-axle restraint torsional stiffness (stiff press fit), with gear_seat = 0. [E] vehicle-model.md 40 x k_m rb2^2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k_gw" valueReference="65" description="Gear-axle restraint torsional stiffness (stiff press fit), with gear_seat = 0. [E] docs/formulation.md 40 x k_m rb2^2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="3000000.0" max="3000000000000.0" start="3000000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="c_gw" valueReference="66" description="Gear-axle restraint torsional damping (5 %), with gear_seat = 0. [E]" causality="parameter" variability="fixed" initial="exact">

@@ -37,7 +37,7 @@ def test_simulate_fmu_with_four_torque_inputs(car_fmu):
                      output=["v", "x", "a_x", "omega_m1", "omega_m4", "N1L", "F_mesh1", "mu_x1"])
     for name in r.dtype.names:
         assert np.all(np.isfinite(r[name])), name
-    # Newton with the rotating inertia: about 0.92 m/s² from rest (vehicle-model.md §11).
+    # Newton with the rotating inertia: about 0.92 m/s² from rest (docs/formulation.md).
     assert abs(r["v"][-1] / 1.0 - 0.921) < 0.01
     i, r0 = 69 / 29, 0.43
     assert abs(r["omega_m1"][-1] / (r["v"][-1] * i / r0) - 1) < 5e-3

@@ -1,4 +1,4 @@
-//! `report.md` for the paper cycle: the table of `paper-results.md` filled in from the
+//! `report.md` for the paper cycle: the table of `docs/paper-results.md` filled in from the
 //! recorded run (`cycle.csv`, `currents.csv`, `phases.csv`, `run.csv` written by
 //! `cosim simulate scenarios/paper-cycle.toml`). Every number is computed from the run.
 
@@ -394,7 +394,7 @@ pub fn paper_cycle(dir: &Path, figures: &[std::path::PathBuf]) -> Result<String>
     );
     let _ = writeln!(
         md,
-        "\nWhat changed with the drive's envelope (issue 8): the torque comparator now centres on its reference (a bias integrator, `tau_bias` = 10 ms). With the paper's plain comparator (`tau_bias = 0` on each motor) the mean torque lay about half a band low in both directions: traction plateau 2443 N·m, braking plateau −2565 N·m, 31.0 s to 99 km/h with this sourced 37.2 t body, and the braking RMS currents a few per cent above the traction ones; the body mass that parameters.md suggested as a calibration (35.1 t) is no longer needed. The motors couple `T_e_avg` (the step mean) instead of the sampled `T_e`, and start current-unlimited (`I_max` = 1700 A in the scenario: the paper's drive limits nothing at start)."
+        "\nWhat changed with the drive's envelope (issue 8): the torque comparator now centres on its reference (a bias integrator, `tau_bias` = 10 ms). With the paper's plain comparator (`tau_bias = 0` on each motor) the mean torque lay about half a band low in both directions: traction plateau 2443 N·m, braking plateau −2565 N·m, 31.0 s to 99 km/h with this sourced 37.2 t body, and the braking RMS currents a few per cent above the traction ones; the body mass that docs/parameters.md suggested as a calibration (35.1 t) is no longer needed. The motors couple `T_e_avg` (the step mean) instead of the sampled `T_e`, and start current-unlimited (`I_max` = 1700 A in the scenario: the paper's drive limits nothing at start)."
     );
     let sidebands =
         peak_ratio(spec, dt, mesh_f - f1_100, 2.0).max(peak_ratio(spec, dt, mesh_f + f1_100, 2.0));

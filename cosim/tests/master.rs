@@ -50,7 +50,7 @@ fn car_parameter(name: &str) -> f64 {
     v.start.as_deref().unwrap().parse().unwrap()
 }
 
-/// The car's mass from its parameters (vehicle-model.md: body, two frames, four wheelsets,
+/// The car's mass from its parameters (docs/formulation.md: body, two frames, four wheelsets,
 /// eight axle boxes, four motors and gearboxes), kg.
 fn car_mass() -> f64 {
     let p = car_parameter;
@@ -240,7 +240,7 @@ fn short_traction_run_follows_newton_and_shares_the_load() {
             "motors share the load: {torques:?}"
         );
     }
-    // Newton with the rotating inertia, from the car's parameters (vehicle-model.md §11).
+    // Newton with the rotating inertia, from the car's parameters (docs/formulation.md).
     let (i, r0) = (69.0 / 29.0, 0.43);
     let force: f64 = torques.iter().map(|t| t * i / r0).sum();
     let expected = (force - mean(6)) / equivalent_mass();

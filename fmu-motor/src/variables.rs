@@ -1,6 +1,6 @@
 //! The one declaration of every TractionMotor variable. Value references are the positions
 //! in these tables; the model description, documentation and GUID are generated from them.
-//! Source tags (parameters.md): \[P\] the paper, \[S\] a published source, \[M\] commonly quoted,
+//! Source tags (docs/parameters.md): \[P\] the paper, \[S\] a published source, \[M\] commonly quoted,
 //! \[E\] engineering estimate or derived.
 
 use fmi_core::Variable as V;

@@ -105,7 +105,7 @@ fn steady_state_at_plus_and_minus_2500_matches_equivalent_circuit() {
         assert_rel("stator RMS", ss.stator_rms, is, 0.005);
         assert_rel("rotor RMS", ss.rotor_rms, ir, 0.005);
         assert_rel("slip", ss.slip, w2, 0.01);
-        // parameters.md: at 2500 N·m about 200.8 A stator and 181 A rotor RMS, 13.1 rad/s slip.
+        // docs/parameters.md: at 2500 N·m about 200.8 A stator and 181 A rotor RMS, 13.1 rad/s slip.
         let (w2r, isr, irr) = circuit_for_torque(&m, start_value(R::psi_ref), torque);
         assert!(
             (isr - 200.8).abs() < 1.0

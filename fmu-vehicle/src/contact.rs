@@ -32,7 +32,7 @@ pub struct WheelsetLoads {
 
 impl Contact {
     /// Normal (Hertz) and creep forces of both wheels of the wheelset whose first
-    /// DOF is `w`, as generalised loads (virtual power, vehicle-model.md §6).
+    /// DOF is `w`, as generalised loads (virtual power, docs/formulation.md).
     #[inline]
     pub fn wheelset(
         &self,

@@ -2,7 +2,7 @@
 //! mass matrix, assembled from the force elements ([`crate::elements`]), the wheel–rail
 //! contact ([`crate::contact`]), the drive trains ([`crate::drive`]), the anti-roll bars,
 //! weights and running resistance; and the mechanical energy. The formulation follows
-//! `vehicle-model.md` (frames: x forward, y left, z up; small motions about the design
+//! `docs/formulation.md` (frames: x forward, y left, z up; small motions about the design
 //! position, large X and spins; every deflection is a difference of coordinates). The state
 //! layout is [`crate::dof`], the integrators are [`crate::integrators`].
 

@@ -12,7 +12,7 @@
 //! - [`integrators`]: RK4 and the multirate scheme;
 //! - [`setup`]: the vehicle built from the parameter values; [`model`]: the FMU.
 //!
-//! The formulation follows `vehicle-model.md`; the equation sheet is `doc/equations.html`.
+//! The formulation follows `docs/formulation.md`; the equation sheet is `doc/equations.html`.
 //!
 //! Coupling interface: inputs `T_m1…T_m4` (N·m, positive = traction); outputs
 //! `omega_m1…omega_m4` (rad/s), `v` (m/s), `x` (m), and many diagnostics.

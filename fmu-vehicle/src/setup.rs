@@ -1,6 +1,6 @@
 //! Builds the [`Vehicle`] from the parameter values: checked parameters, group masses and
 //! inertias, preloads for static equilibrium, Hertz and gear constants, and the list of
-//! force elements with their attachment points (geometry of `vehicle-model.md` §3).
+//! force elements with their attachment points (geometry of `docs/formulation.md` §3).
 
 use crate::contact::Contact;
 use crate::creep::{Creep, Polach};
@@ -21,7 +21,7 @@ pub fn axle(l_c: f64, l_t: f64, j: usize) -> (f64, f64, usize) {
     (x, sigma, j / 2)
 }
 
-/// Static preloads and group masses derived from the parameters (vehicle-model.md §8–9).
+/// Static preloads and group masses derived from the parameters (docs/formulation.md).
 #[derive(Debug, Clone, Copy)]
 pub struct Statics {
     pub frame_group_mass: f64,

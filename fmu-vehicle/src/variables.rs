@@ -1,5 +1,6 @@
-//! The one declaration of every MotorCar variable (generated once from the lists in the
-//! issue and parameters.md; edit here). Value references are positions in these tables.
+//! The one declaration of every MotorCar variable (edit here: the model description,
+//! documentation and token are generated from it). Value references are positions in these
+//! tables; the defaults' sources are in `docs/parameters.md`.
 //! Source tags: \[P\] paper, \[S\] published source, \[M\] commonly quoted, \[E\] estimate/derived.
 
 use fmi_core::Variable as V;
@@ -42,7 +43,7 @@ fmi_core::variable_table! { real: pub enum R, pub static REALS {
     h_c => positive(V::parameter("h_c", 1.7, "m", "Car body CoG height above rail. [S]")),
     h_f => positive(V::parameter("h_f", 0.5, "m", "Bogie frame CoG height above rail (without motors). [S]")),
     h_as => positive(V::parameter("h_as", 0.76, "m", "Air spring and secondary vertical damper height above rail. [S]")),
-    h_p => positive(V::parameter("h_p", 0.78, "m", "Primary coil spring top / damper height above rail. [E] vehicle-model.md")),
+    h_p => positive(V::parameter("h_p", 0.78, "m", "Primary coil spring top / damper height above rail. [E] docs/formulation.md")),
     x_arm => positive(V::parameter("x_arm", 0.48, "m", "Longitudinal offset of the primary arm node from the axle, towards the bogie centre. [E]")),
     h_sec => positive(V::parameter("h_sec", 0.6, "m", "Height of lateral damper, bump stop, traction rod and anti-yaw dampers above rail. [E]")),
     L_h => positive(V::parameter("L_h", 0.5, "m", "Distance of the gearbox hanger rod from the axle, towards the bogie centre. [E]")),
@@ -96,7 +97,7 @@ fmi_core::variable_table! { real: pub enum R, pub static REALS {
     c_c => non_negative(V::parameter("c_c", 300.0, "N.m.s/rad", "Flexible coupling torsional damping. [E]")),
     k_h => positive(V::parameter("k_h", 10000000.0, "N/m", "Gearbox hanger rod stiffness. [E]").display("MN/m")),
     c_h => non_negative(V::parameter("c_h", 10000.0, "N.s/m", "Gearbox hanger rod damping. [E]")),
-    k_gw => positive(V::parameter("k_gw", 3000000000.0, "N.m/rad", "Gear-axle restraint torsional stiffness (stiff press fit), with gear_seat = 0. [E] vehicle-model.md 40 x k_m rb2^2")),
+    k_gw => positive(V::parameter("k_gw", 3000000000.0, "N.m/rad", "Gear-axle restraint torsional stiffness (stiff press fit), with gear_seat = 0. [E] docs/formulation.md 40 x k_m rb2^2")),
     c_gw => non_negative(V::parameter("c_gw", 9400.0, "N.m.s/rad", "Gear-axle restraint torsional damping (5 %), with gear_seat = 0. [E]")),
     c_mesh => non_negative(V::parameter("c_mesh", 5000.0, "N.s/m", "Gear mesh damping along the line of action. [P] Table 1 (unit read as N.s/m)")),
     backlash => non_negative(V::parameter("backlash", 0.0, "m", "Gear backlash (dead zone of the mesh deflection, total). [P] Table 1").display("mm")),

@@ -55,7 +55,7 @@ fn static_equilibrium_loads_and_deflections() {
     // Secondary: each air spring carries a quarter of the body; deflection F/k.
     let f_as = start(R::m_c) * g / 4.0;
     assert!((car.get(R::F_as1L) - f_as).abs() < 1e-6 * f_as);
-    // The model's spring force over the stiffness against the worked value of vehicle-model.md §9.
+    // The model's spring force over the stiffness against the worked value of docs/formulation.md.
     let d_sec = car.get(R::F_as1L) / start(R::kz_as);
     assert!(
         (d_sec - 0.380).abs() < 0.001,
@@ -89,7 +89,7 @@ fn gear_geometry_and_stiffness_match_iso_values() {
     // ε_β = b sin β / (π m_n) in closed form.
     let eb = start(R::b_gear) * start(R::beta).sin() / (PI * start(R::m_n));
     assert!((g.eps_beta - eb).abs() < 1e-12);
-    // Reference values worked by hand with ISO 21771 / ISO 6336-1 (parameters.md).
+    // Reference values worked by hand with ISO 21771 / ISO 6336-1 (docs/parameters.md).
     assert!(
         (g.eps_alpha - 1.530).abs() < 0.01,
         "eps_alpha {}",
@@ -233,7 +233,7 @@ fn assert_close(what: &str, got: &[f64], reference: &[f64], rel: f64) {
 fn eigenfrequencies_match_reference_and_free_decay() {
     let v = vehicle();
     // Vertical plane: body and frames (with their longitudinal motion) on the suspension,
-    // wheelsets held, axle boxes free, the gearbox hanger rods slack (vehicle-model.md §11,
+    // wheelsets held, axle boxes free, the gearbox hanger rods slack (docs/formulation.md,
     // worked independently): 0.769, 1.086, 5.735, 5.741, 8.628, 8.628 Hz. The reference
     // counts springs only; here the coil preload acting on the pivoting axle boxes (ρ′ = ρ +
     // θ×ρ) softens the frame bounce by about 4 %, hence ±5 %.
@@ -418,7 +418,7 @@ fn adhesion_limit_and_polach_curve() {
         assert_eq!(nu > 0.05, slips, "torque {torque}: creepage {nu}");
     }
     // The creep curve of the model's contact at 100 km/h: initial slope ½(k_A+k_S) f11 and
-    // the peak of vehicle-model.md §11 (dry 0.383 at 2.1 %, wet 0.215 at 5.9 %).
+    // the peak of docs/formulation.md (dry 0.383 at 2.1 %, wet 0.215 at 5.9 %).
     for (adhesion, mu_peak, s_peak) in [(0, 0.383, 0.021), (1, 0.215, 0.059)] {
         let mut p = defaults();
         p[I::adhesion] = adhesion;
