@@ -97,7 +97,7 @@ def main():
     for platform in a.platform:
         for p, member in linked_crates(a.package, TARGETS[platform]):
             if member:
-                add("traction-drive-fmu", "traction-drive-fmu (" + a.package + ", fmi2)",
+                add("traction-drive-fmu", "traction-drive-fmu (" + a.package + ", fmi-core, fmi2, fmi3)",
                     p["version"], p["license"], platform, [(f, os.path.join(ROOT, f)) for f in ("LICENSE-MIT", "LICENSE-APACHE")])
                 continue
             d = os.path.dirname(p["manifest_path"])

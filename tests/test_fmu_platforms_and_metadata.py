@@ -126,7 +126,7 @@ def test_licences_of_every_linked_crate_and_of_rust_std(name, package):
         platforms = {n.split("/")[1] for n in z.namelist() if n.startswith("binaries/")}
     readme = files.pop("documentation/licenses/README.txt").decode()
     listed = {line.split()[0] for line in readme.splitlines()[3:]}
-    ours = {"fmi2", package}
+    ours = {"fmi-core", "fmi2", "fmi3", package}
     third_party = linked_crates(package) - ours
     assert third_party and third_party <= listed, third_party - listed
     assert "traction-drive-fmu" in listed and "Rust" in listed
