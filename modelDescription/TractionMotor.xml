@@ -328,8 +328,8 @@
       <Unknown index="35" dependencies="" dependenciesKind=""/>
       <Unknown index="36" dependencies="" dependenciesKind=""/>
       <Unknown index="37" dependencies="" dependenciesKind=""/>
-      <Unknown index="38" dependencies="16 63" dependenciesKind="dependent dependent"/>
-      <Unknown index="39" dependencies="10" dependenciesKind="dependent"/>
+      <Unknown index="38" dependencies="16 18 31 63 72" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="39" dependencies="9 10 21 31 63 72" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="40" dependencies="" dependenciesKind=""/>
       <Unknown index="41" dependencies="" dependenciesKind=""/>
       <Unknown index="42" dependencies="" dependenciesKind=""/>
@@ -346,8 +346,8 @@
       <Unknown index="53" dependencies="" dependenciesKind=""/>
       <Unknown index="54" dependencies="" dependenciesKind=""/>
       <Unknown index="55" dependencies="" dependenciesKind=""/>
-      <Unknown index="56" dependencies="8 31" dependenciesKind="dependent dependent"/>
-      <Unknown index="57" dependencies="8 31 63" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="56" dependencies="8 31 72" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="57" dependencies="8 31 63 72" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="58" dependencies="" dependenciesKind=""/>
       <Unknown index="59" dependencies="8 31" dependenciesKind="dependent dependent"/>
       <Unknown index="60" dependencies="" dependenciesKind=""/>
@@ -357,7 +357,7 @@
       <Unknown index="67" dependencies="" dependenciesKind=""/>
       <Unknown index="68" dependencies="" dependenciesKind=""/>
       <Unknown index="69" dependencies="" dependenciesKind=""/>
-      <Unknown index="70" dependencies="63" dependenciesKind="dependent"/>
+      <Unknown index="70" dependencies="31 63 72" dependenciesKind="dependent dependent dependent"/>
       <Unknown index="71" dependencies="" dependenciesKind=""/>
     </InitialUnknowns>
   </ModelStructure>

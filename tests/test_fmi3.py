@@ -51,6 +51,18 @@ RUNS = {
 
 
 @pytest.mark.parametrize("name", NAMES)
+def test_fmi3_archive_layout(name):
+    with zipfile.ZipFile(fmu3(name)) as z:
+        names = set(z.namelist())
+    assert {"modelDescription.xml", "documentation/index.html", "terminalsAndIcons/icon.png",
+            "documentation/licenses/license.txt", f"binaries/x86_64-linux/{name}.so"} <= names
+    assert not any(n.startswith("binaries/linux64/") for n in names)
+    md = read_model_description(fmu3(name))
+    time = next(v for v in md.modelVariables if v.name == "time")
+    assert time.unit == "s"
+
+
+@pytest.mark.parametrize("name", NAMES)
 def test_fmi3_gives_the_values_of_fmi2_bit_for_bit(name):
     two = simulate_fmu(fmu_path(name), **RUNS[name])
     three = simulate_fmu(fmu3(name), **RUNS[name])

@@ -427,10 +427,16 @@ impl Fmu {
         file_uri(&self.unzipped.dir.0.join("resources"))
     }
 
-    /// The path of the unzipped FMU's `resources/` folder with a trailing separator: FMI
-    /// 3.0's `resourcePath`.
-    pub fn resource_path(&self) -> String {
-        format!("{}/", self.unzipped.dir.0.join("resources").display())
+    /// The path of the unzipped FMU's `resources/` folder with a trailing separator, as FMI
+    /// 3.0's `resourcePath` wants it (its bytes as they are), or `None` when the FMU has no
+    /// such folder (the standard then passes NULL).
+    pub fn resource_path(&self) -> Option<Vec<u8>> {
+        let dir = self.unzipped.dir.0.join("resources");
+        dir.is_dir().then(|| {
+            let mut bytes = dir.into_os_string().into_encoded_bytes();
+            bytes.push(b'/');
+            bytes
+        })
     }
 }
 

@@ -219,15 +219,19 @@ impl Instance {
                 (c, "fmi2Instantiate")
             }
             Api::Fmi3(f) => {
-                let res = CString::new(fmu.resource_path())
+                let res = fmu
+                    .resource_path()
+                    .map(CString::new)
+                    .transpose()
                     .map_err(|_| Error::Io("resource path contains NUL".into()))?;
+                let res_ptr = res.as_ref().map_or(std::ptr::null(), |r| r.as_ptr());
                 // SAFETY: valid C strings and a logger whose environment outlives the
                 // instance; no intermediate variables, no Event Mode, no early return.
                 let c = unsafe {
                     (f.fmi3InstantiateCoSimulation)(
                         cname.as_ptr(),
                         token.as_ptr(),
-                        res.as_ptr(),
+                        res_ptr,
                         0,
                         0,
                         0,
@@ -428,7 +432,8 @@ impl Instance {
                 };
                 // This master handles no events and no early return: an FMU that asks for
                 // them has not taken the step it was given.
-                if s == fmi3::types::fmi3OK && (event != 0 || early != 0 || terminate != 0) {
+                let ok = s == fmi3::types::fmi3OK || s == fmi3::types::fmi3Warning;
+                if ok && (event != 0 || early != 0 || terminate != 0) {
                     return Err(Error::Call {
                         instance: self.name.clone(),
                         function: "fmi3DoStep",

@@ -266,12 +266,15 @@ impl System {
         for i in 0..sys.instances.len() {
             let inst = &mut sys.instances[i];
             inst.setup_experiment(0.0)?;
-            inst.enter_initialization_mode()?;
+            // Parameters before Initialization Mode: an `approx` one may be set only there
+            // (FMI 2.0 and 3.0 alike), an `exact` one in either.
             let spec = sys.scenario.instances[i].clone();
             for (name, value) in &spec.parameters {
                 sys.set_start(&sp, i, name, value)?;
             }
-            sys.instances[i].exit_initialization_mode()?;
+            let inst = &mut sys.instances[i];
+            inst.enter_initialization_mode()?;
+            inst.exit_initialization_mode()?;
         }
         Ok(sys)
     }

@@ -43,6 +43,8 @@ pub struct ScalarVariable {
     pub description: String,
     /// An FMI 3.0 array (it has `Dimension` elements): the master exchanges scalars only.
     pub array: bool,
+    /// An FMI 3.0 `Alias`: another name of the variable before it (same value reference).
+    pub alias: bool,
 }
 
 #[derive(Debug, Clone)]
@@ -93,10 +95,26 @@ pub fn parse(xml: &str) -> Result<ModelDescription, String> {
     // Inside ModelVariables of an FMI 3.0 description, where the type elements are the
     // variables.
     let mut variables3 = false;
+    // FMI 3.0 aliases of the variable being read, added after it.
+    let mut aliases: Vec<ScalarVariable> = Vec::new();
+    // Inside (vendor) annotations, whose free-form XML may use any element name.
+    let mut annotations = 0usize;
     loop {
         let ev = r
             .read_event()
             .map_err(|e| format!("XML error at byte {}: {e}", r.buffer_position()))?;
+        match &ev {
+            Event::Start(e) if is_annotation(e.name().as_ref()) => {
+                annotations += 1;
+                continue;
+            }
+            Event::End(e) if is_annotation(e.name().as_ref()) => {
+                annotations = annotations.saturating_sub(1);
+                continue;
+            }
+            _ if annotations > 0 => continue,
+            _ => {}
+        }
         let (e, empty) = match &ev {
             Event::Start(e) => (e, false),
             Event::Empty(e) => (e, true),
@@ -110,6 +128,7 @@ pub fn parse(xml: &str) -> Result<ModelDescription, String> {
             {
                 if let (Some(m), Some(v)) = (md.as_mut(), current.take()) {
                     m.variables.push(v);
+                    m.variables.append(&mut aliases);
                 }
                 continue;
             }
@@ -118,7 +137,10 @@ pub fn parse(xml: &str) -> Result<ModelDescription, String> {
         };
         if variables3 {
             if let Some(kind) = kind3(e.name().as_ref()) {
-                let v = variable(e, kind)?;
+                let mut v = variable(e, kind)?;
+                if e.name().as_ref() == b"Float32" && attr(e, "variability")?.is_none() {
+                    v.variability = "continuous".into();
+                }
                 match (empty, md.as_mut()) {
                     (true, Some(m)) => m.variables.push(v),
                     _ => current = Some(v),
@@ -128,6 +150,19 @@ pub fn parse(xml: &str) -> Result<ModelDescription, String> {
             if e.name().as_ref() == b"Dimension" {
                 if let Some(v) = current.as_mut() {
                     v.array = true;
+                }
+                continue;
+            }
+            // An alias is another name of the variable it is in.
+            if e.name().as_ref() == b"Alias" {
+                if let (Some(v), Some(name)) = (current.as_ref(), attr(e, "name")?) {
+                    let alias = ScalarVariable {
+                        name,
+                        description: attr(e, "description")?.unwrap_or_default(),
+                        alias: true,
+                        ..v.clone()
+                    };
+                    aliases.push(alias);
                 }
                 continue;
             }
@@ -161,8 +196,9 @@ pub fn parse(xml: &str) -> Result<ModelDescription, String> {
                     .as_mut()
                     .ok_or("CoSimulation outside fmiModelDescription")?;
                 m.cs_model_identifier = attr(e, "modelIdentifier")?;
+                // xs:boolean: "true" or "1".
                 let flag = |name: &str| -> Result<bool, String> {
-                    Ok(attr(e, name)?.as_deref() == Some("true"))
+                    Ok(matches!(attr(e, name)?.as_deref(), Some("true" | "1")))
                 };
                 m.can_handle_variable_step = flag("canHandleVariableCommunicationStepSize")?;
                 m.once_per_process = flag("canBeInstantiatedOnlyOncePerProcess")?;
@@ -239,6 +275,11 @@ pub fn parse(xml: &str) -> Result<ModelDescription, String> {
     Ok(md)
 }
 
+/// The elements whose content is free-form XML.
+fn is_annotation(tag: &[u8]) -> bool {
+    matches!(tag, b"Annotations" | b"VendorAnnotations")
+}
+
 /// The master's kind of an FMI 3.0 variable element, `None` for an element that is no
 /// variable.
 fn kind3(tag: &[u8]) -> Option<Kind> {
@@ -278,6 +319,7 @@ fn variable(e: &BytesStart, kind: Kind) -> Result<ScalarVariable, String> {
         unit: attr(e, "unit")?,
         description: attr(e, "description")?.unwrap_or_default(),
         array: false,
+        alias: false,
         name,
     })
 }
@@ -300,7 +342,7 @@ fn unique(variables: &[ScalarVariable], fmi3: bool) -> Result<(), String> {
             Kind::Enumeration => Kind::Integer,
             k => k,
         };
-        if fmi3 && sets.contains_key(&(base, v.value_reference)) {
+        if fmi3 && !v.alias && sets.contains_key(&(base, v.value_reference)) {
             return Err(format!(
                 "valueReference {} of '{}' is declared twice (FMI 3.0 value references are unique)",
                 v.value_reference, v.name

@@ -12,10 +12,14 @@ use std::path::{Path, PathBuf};
 
 const FMI3_DESCRIPTION: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="3.0" modelName="m" instantiationToken="{abc}">
-  <CoSimulation modelIdentifier="m" canHandleVariableCommunicationStepSize="true"/>
+  <CoSimulation modelIdentifier="m" canHandleVariableCommunicationStepSize="true"
+                canBeInstantiatedOnlyOncePerProcess="1"/>
   <ModelVariables>
     <Float64 name="time" valueReference="0" causality="independent" variability="continuous"/>
-    <Float64 name="x" valueReference="1" causality="output" unit="m"/>
+    <Float64 name="x" valueReference="1" causality="output" unit="m">
+      <Alias name="x_alias" description="x by another name"/>
+      <Annotations><Annotation type="vendor"><Float64 value="no variable"/></Annotation></Annotations>
+    </Float64>
     <Int32 name="n" valueReference="2" causality="parameter" variability="fixed" start="3"/>
     <Boolean name="b" valueReference="3" causality="input" start="true"/>
     <Float32 name="f" valueReference="4" causality="output"/>
@@ -26,6 +30,7 @@ const FMI3_DESCRIPTION: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
   <ModelStructure>
     <Output valueReference="1"/>
   </ModelStructure>
+  <Annotations><Annotation type="vendor"><Unit name="free-form"/><String/></Annotation></Annotations>
 </fmiModelDescription>
 "#;
 
@@ -49,8 +54,14 @@ fn an_fmi3_description_reads_into_the_masters_shape() {
     assert_eq!((x.value_reference, x.unit.as_deref()), (1, Some("m")));
     assert_eq!(m.variable("n").unwrap().start.as_deref(), Some("3"));
     assert!(m.variable("v").unwrap().array && !x.array);
-    // ModelStructure's Output elements are not variables.
-    assert_eq!(m.variables.len(), 6);
+    // An alias is another name of the same value; annotations hold no variables or units.
+    let alias = m.variable("x_alias").unwrap();
+    assert!(alias.alias && alias.value_reference == 1 && alias.kind == Kind::Real);
+    assert_eq!(m.variables.len(), 7);
+    assert!(m.units.is_empty());
+    // xs:boolean "1" is true; Float32 is continuous unless declared otherwise.
+    assert!(m.once_per_process);
+    assert_eq!(m.variable("f").unwrap().variability, "continuous");
 }
 
 #[test]

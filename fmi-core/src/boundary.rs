@@ -227,7 +227,7 @@ pub fn unsupported(function: &'static str, message: &'static str) -> Result<(), 
 }
 
 /// FMU states behind the layers' `FMUstate` handles (the same in FMI 2.0 and 3.0): a handle
-/// points at a [`Snapshot`] whose tag names the model and the FMI version, so a state of
+/// points at a [`Snapshot`](crate::instance::Snapshot) whose tag names the model and the FMI version, so a state of
 /// another FMU, of the other version's FMU of the same model, or a freed one is refused.
 pub mod states {
     use super::{slice, slice_mut};

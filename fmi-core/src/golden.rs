@@ -24,6 +24,21 @@ pub fn check(path: &Path, generated: &str) -> Result<(), String> {
     }
 }
 
+/// `<dir>/<modelIdentifier>.xml` against a layer's `model_description` and `.html` against
+/// the documentation page with that layer's value references.
+pub fn check_model_files<M: Model, V: crate::instance::Version>(
+    dir: &Path,
+    equations_html: &str,
+    model_description: &str,
+) -> Result<(), String> {
+    let id = M::INFO.model_identifier;
+    check(&dir.join(format!("{id}.xml")), model_description)?;
+    check(
+        &dir.join(format!("{id}.html")),
+        &crate::doc::documentation_html::<M, V>(equations_html),
+    )
+}
+
 /// Every parameter's description carries a source tag (\[P\], \[S\], \[M\] or \[E\]).
 pub fn check_parameter_sources<M: Model>() -> Result<(), String> {
     for (_, v) in all_variables::<M>() {

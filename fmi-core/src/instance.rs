@@ -418,6 +418,17 @@ impl<M: Model, V: Version> Instance<M, V> {
                 crate::Causality::Parameter | crate::Causality::Input
             )
         };
+        if self.state == State::Instantiated {
+            if let Some(&vr) = vrs.iter().find(|vr| computed(vr)) {
+                return Err(CallError::Invalid {
+                    function,
+                    message: format!(
+                        "'{}' is computed at initialization: no value before Initialization Mode",
+                        Self::table(kind)[vr as usize].name
+                    ),
+                });
+            }
+        }
         let values = if self.state == State::InitializationMode && vrs.iter().any(computed) {
             if self.preview.is_none() {
                 let p = self.initialized(function).map_err(|e| CallError::Invalid {
@@ -430,7 +441,8 @@ impl<M: Model, V: Version> Instance<M, V> {
             p.0.refresh(&mut p.1, kind, vrs);
             &p.1
         } else {
-            if self.state != State::InitializationMode {
+            // Before initialisation there is no model to refresh: only start values are read.
+            if !matches!(self.state, State::Instantiated | State::InitializationMode) {
                 self.model.refresh(&mut self.values, kind, vrs);
             }
             &self.values

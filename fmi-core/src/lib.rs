@@ -13,6 +13,7 @@
 //! exported functions and modelDescription.xml writer; `ARCHITECTURE.md` shows the map.
 
 pub mod boundary;
+pub mod calls;
 pub mod doc;
 pub mod error;
 pub mod golden;

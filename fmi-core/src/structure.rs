@@ -9,11 +9,13 @@
 //!   read again.
 //!
 //! A known is moved by 10⁻³ and by 5 % of its value (or of 10⁻³ at zero) both ways within
-//! its declared range, integers by one, booleans flipped, at the declared defaults and at
-//! every combination of the mode switches (boolean parameters, integer parameters of at
-//! most four values), so that a dependency that exists in one mode only is found, and each
-//! also at a generic point with every real known moved off its default (a product with a
-//! known that is zero by default moves only there). A point the model refuses (a mode that
+//! its declared range (an input with a finite range also to 20, 40, 60 and 80 % across it),
+//! integers by one, booleans flipped, at the declared defaults and at every combination of
+//! the mode switches (boolean parameters, integer parameters of at most four values), so that
+//! a dependency that exists in one mode only is found. Each is probed also at a generic point
+//! with every real known moved off its default (a product with a known that is zero by
+//! default moves only there), and at a spread point with the ranged inputs 60 % across their
+//! ranges (a limit that binds only far from the defaults). A point the model refuses (a mode that
 //! needs other parameter values) is not probed. A value the model refuses counts
 //! as moving every unknown, so an unknown is declared independent of a known only when
 //! every admissible probe left it bit for bit unchanged.
@@ -66,6 +68,19 @@ fn write<M: Model>(i: &mut Probe<M>, x: Bits, vr: u32) -> Result<(), String> {
     .map_err(|e| e.to_string())
 }
 
+/// Where across its declared range an input is moved to as well, and where it sits at the
+/// spread point: a dependency that shows only far from the default (a torque limit P/ω at
+/// speed, with the default speed 0) is found there.
+const SPREAD: [f64; 4] = [0.2, 0.4, 0.6, 0.8];
+const SPREAD_POINT: f64 = 0.6;
+
+/// `lo + r (hi − lo)` for an input with a finite declared range.
+fn across(v: &Variable, r: f64) -> Option<f64> {
+    let (lo, hi) = v.bounds();
+    (v.causality == Causality::Input && lo.is_finite() && hi.is_finite())
+        .then_some(lo + r * (hi - lo))
+}
+
 /// The values a known is moved to, within its declared range.
 fn probes(v: &Variable, x: Bits) -> Vec<Bits> {
     match x {
@@ -76,6 +91,7 @@ fn probes(v: &Variable, x: Bits) -> Vec<Bits> {
             [1e-3, -1e-3, 0.05, -0.05]
                 .iter()
                 .map(|r| x + r * scale)
+                .chain(SPREAD.iter().filter_map(|&r| across(v, r)))
                 .filter(|y| *y != x && (lo..=hi).contains(y))
                 .map(|y| Bits::Real(y.to_bits()))
                 .collect()
@@ -209,25 +225,33 @@ pub fn derive<M: Model>() -> Result<Structure, String> {
     };
     let de = &M::INFO.default_experiment;
     let e = |e: crate::CallError| format!("probing {}: {e}", M::INFO.model_identifier);
-    // Each combination is probed at the declared defaults and at a generic point where
-    // every real known is moved off its default at once (a product with a known that is
-    // zero by default, such as v0·r0 or T_m·ω, moves only there).
-    let generic_point: Vec<(usize, Bits)> = initial_knowns
-        .iter()
-        .filter_map(|&k| match vars[k].1.start {
-            crate::Start::Real(x) => probes(vars[k].1, Bits::Real(x.to_bits()))
-                .first()
-                .map(|&y| (k, y)),
-            _ => None,
-        })
-        .collect();
+    // Each combination is probed at the declared defaults, at a generic point where every
+    // real known is moved off its default at once (a product with a known that is zero by
+    // default, such as v0·r0 or T_m·ω, moves only there), and at the spread point, the
+    // generic one with each ranged input moved well inside its range (a limit that binds
+    // only there, such as P_max/ω at speed).
+    let point = |spread: bool| -> Vec<(usize, Bits)> {
+        initial_knowns
+            .iter()
+            .filter_map(|&k| match vars[k].1.start {
+                crate::Start::Real(x) => match across(vars[k].1, SPREAD_POINT).filter(|_| spread) {
+                    Some(y) => Some((k, Bits::Real(y.to_bits()))),
+                    None => probes(vars[k].1, Bits::Real(x.to_bits()))
+                        .first()
+                        .map(|&y| (k, y)),
+                },
+                _ => None,
+            })
+            .collect()
+    };
+    let points = [Vec::new(), point(false), point(true)];
     for combination in &combinations {
-        for generic in [false, true] {
+        for moved in &points {
             let mut i = Probe::<M>::plain()?;
             for (&m, &x) in modes.iter().zip(combination) {
                 write(&mut i, x, vars[m].0)?;
             }
-            for &(k, y) in generic_point.iter().filter(|_| generic) {
+            for &(k, y) in moved {
                 write(&mut i, y, vars[k].0)?;
             }
             i.setup_experiment("probe", de.start_time, None)

@@ -100,6 +100,46 @@ pub fn check<M: Model>() -> Result<(), String> {
     Ok(())
 }
 
+/// The attributes of `fmiModelDescription` both versions write, after `fmiVersion` and
+/// before their own: the model's facts, the token under the version's attribute name
+/// (`guid`, `instantiationToken`), the generation tool and the naming convention.
+pub fn root_attributes(
+    info: &ModelInfo,
+    token_name: &'static str,
+    token: String,
+    tool: &str,
+) -> Vec<(&'static str, String)> {
+    vec![
+        ("modelName", info.model_name.into()),
+        (token_name, token),
+        ("description", info.description.into()),
+        ("author", info.author.into()),
+        ("version", info.version.into()),
+        ("copyright", info.copyright.into()),
+        ("license", info.license.into()),
+        ("generationTool", tool.into()),
+        ("variableNamingConvention", "flat".into()),
+    ]
+}
+
+/// `dependencies` and `dependenciesKind` of one unknown, each known written by `known`.
+pub fn dependency_attributes(
+    u: &crate::structure::Unknown,
+    known: impl Fn(usize) -> String,
+) -> [(&'static str, String); 2] {
+    let list = |f: &dyn Fn(usize) -> String| {
+        u.dependencies
+            .iter()
+            .map(|&d| f(d))
+            .collect::<Vec<_>>()
+            .join(" ")
+    };
+    [
+        ("dependencies", list(&known)),
+        ("dependenciesKind", list(&|_| "dependent".into())),
+    ]
+}
+
 /// `UnitDefinitions` of the units the variables use, `LogCategories` and
 /// `DefaultExperiment`, in this order (the same in FMI 2.0 and 3.0).
 pub fn units_categories_experiment<M: Model>(w: &mut W) {

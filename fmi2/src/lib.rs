@@ -22,19 +22,14 @@ pub mod xml;
 
 pub use ffi::{Fmi2, Inst};
 
-/// `<dir>/<modelIdentifier>.xml` and `.html` against the generated ones (golden files; see
-/// [`fmi_core::golden`]).
+/// The FMI 2.0 golden files `<dir>/<modelIdentifier>.xml` and `.html` against the code.
 pub fn check_model_files<M: fmi_core::Model>(
     dir: &std::path::Path,
     equations_html: &str,
 ) -> Result<(), String> {
-    let id = M::INFO.model_identifier;
-    fmi_core::golden::check(
-        &dir.join(format!("{id}.xml")),
+    fmi_core::golden::check_model_files::<M, Fmi2>(
+        dir,
+        equations_html,
         &xml::model_description::<M>()?,
-    )?;
-    fmi_core::golden::check(
-        &dir.join(format!("{id}.html")),
-        &fmi_core::doc::documentation_html::<M, Fmi2>(equations_html),
     )
 }

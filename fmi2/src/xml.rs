@@ -21,18 +21,11 @@ pub fn model_description<M: Model>() -> Result<String, String> {
         &mut w,
         "fmiModelDescription",
         &[
-            ("fmiVersion", "2.0".into()),
-            ("modelName", info.model_name.into()),
-            ("guid", guid::<M>()),
-            ("description", info.description.into()),
-            ("author", info.author.into()),
-            ("version", info.version.into()),
-            ("copyright", info.copyright.into()),
-            ("license", info.license.into()),
-            ("generationTool", GENERATION_TOOL.into()),
-            ("variableNamingConvention", "flat".into()),
-            ("numberOfEventIndicators", "0".into()),
-        ],
+            vec![("fmiVersion", "2.0".to_string())],
+            root_attributes(info, "guid", guid::<M>(), GENERATION_TOOL),
+            vec![("numberOfEventIndicators", "0".into())],
+        ]
+        .concat(),
     );
     empty(
         &mut w,
@@ -82,22 +75,9 @@ pub fn model_description<M: Model>() -> Result<String, String> {
     ] {
         start(&mut w, element, &[]);
         for u in unknowns {
-            let list = |f: &dyn Fn(usize) -> String| {
-                u.dependencies
-                    .iter()
-                    .map(|&d| f(d))
-                    .collect::<Vec<_>>()
-                    .join(" ")
-            };
-            empty(
-                &mut w,
-                "Unknown",
-                &[
-                    ("index", u.index.to_string()),
-                    ("dependencies", list(&|d| d.to_string())),
-                    ("dependenciesKind", list(&|_| "dependent".into())),
-                ],
-            );
+            let mut attrs = vec![("index", u.index.to_string())];
+            attrs.extend(dependency_attributes(u, |d| d.to_string()));
+            empty(&mut w, "Unknown", &attrs);
         }
         end(&mut w, element);
     }

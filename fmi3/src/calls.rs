@@ -6,77 +6,14 @@
 //! structural parameters, no events, no intermediate update). A function this FMU does not
 //! provide is allowed in every state and answers `fmi3Error` with its reason.
 
-use fmi_core::boundary::Calls;
-use fmi_core::instance::State;
+use fmi_core::calls::{ERR, INIT, INST, LIVE, STEP, TERM};
 
-const INST: u8 = 1 << 0;
-const INIT: u8 = 1 << 1;
-const STEP: u8 = 1 << 2;
-const TERM: u8 = 1 << 3;
-const ERR: u8 = 1 << 4;
-const LIVE: u8 = INST | INIT | STEP | TERM | ERR;
-const READABLE: u8 = INIT | STEP | TERM | ERR;
+/// Getters: also in Instantiated, where FMI 3.0 serves start values (the engine refuses a
+/// computed variable there, naming it).
+const READABLE: u8 = INST | INIT | STEP | TERM | ERR;
 const WRITABLE: u8 = INST | INIT | STEP;
 
-fn bit(state: State) -> u8 {
-    match state {
-        State::Instantiated => INST,
-        State::InitializationMode => INIT,
-        State::Stepping => STEP,
-        State::Terminated => TERM,
-        State::Error => ERR,
-    }
-}
-
-/// Declares the enum, its names and the states each function is allowed in, once.
-macro_rules! calls {
-    ($($call:ident => $mask:expr),* $(,)?) => {
-        /// Every function of FMI 3.0.
-        #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-        pub enum Call {
-            $($call),*
-        }
-
-        /// Every function and its name (for tests and documentation).
-        pub static CALL_TABLE: &[(Call, &str)] = &[$((Call::$call, concat!("fmi3", stringify!($call)))),*];
-
-        impl Call {
-            /// The function's name, `fmi3…`.
-            pub const fn name(self) -> &'static str {
-                match self {
-                    $(Call::$call => concat!("fmi3", stringify!($call))),*
-                }
-            }
-            #[inline]
-            fn mask(self) -> u8 {
-                match self {
-                    $(Call::$call => $mask),*
-                }
-            }
-        }
-
-        impl Calls for Call {
-            fn name(self) -> &'static str {
-                Call::name(self)
-            }
-            #[inline]
-            fn allowed(self, state: State) -> bool {
-                self.mask() & bit(state) != 0
-            }
-            fn state_name(state: State) -> &'static str {
-                match state {
-                    State::Instantiated => "Instantiated",
-                    State::InitializationMode => "Initialization Mode",
-                    State::Stepping => "Step Mode",
-                    State::Terminated => "Terminated",
-                    State::Error => "Error",
-                }
-            }
-        }
-    };
-}
-
-calls! {
+fmi_core::call_table! { "fmi3", ["Instantiated", "Initialization Mode", "Step Mode", "Terminated", "Error"], {
     GetVersion => u8::MAX,
     SetDebugLogging => LIVE,
     InstantiateModelExchange => u8::MAX,
@@ -152,4 +89,4 @@ calls! {
     GetOutputDerivatives => LIVE,
     DoStep => STEP,
     ActivateModelPartition => LIVE,
-}
+} }

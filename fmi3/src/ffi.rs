@@ -34,8 +34,9 @@ unsafe fn with_instance<M: Model>(
     }
 }
 
-/// The importer's `fmi3LogMessageCallback` as the engine's sink (its message is no format
-/// string, so nothing is escaped; NULs are dropped).
+/// The importer's `fmi3LogMessageCallback` as the engine's sink: its message is no format
+/// string, but `#` marks a variable reference (`#<vr>#`), so a literal one is written `##`;
+/// NULs are dropped.
 fn sink(
     callback: Option<fmi3LogMessageCallback>,
     environment: fmi3InstanceEnvironment,
@@ -48,7 +49,8 @@ fn sink(
     let cb = callback?;
     Some(Box::new(
         move |status: Status, category: &str, message: &str| {
-            let msg = CString::new(message.replace('\0', "")).unwrap_or_default();
+            let msg =
+                CString::new(message.replace('#', "##").replace('\0', "")).unwrap_or_default();
             let cat = CString::new(category).unwrap_or_default();
             let status = match status {
                 Status::Ok => fmi3OK,

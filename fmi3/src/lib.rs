@@ -79,19 +79,14 @@ impl Version for Fmi3 {
     }
 }
 
-/// `<dir>/<modelIdentifier>.xml` and `.html` (the FMI 3.0 ones) against the generated ones
-/// (golden files; see [`fmi_core::golden`]).
+/// The FMI 3.0 golden files `<dir>/<modelIdentifier>.xml` and `.html` against the code.
 pub fn check_model_files<M: Model>(
     dir: &std::path::Path,
     equations_html: &str,
 ) -> Result<(), String> {
-    let id = M::INFO.model_identifier;
-    fmi_core::golden::check(
-        &dir.join(format!("{id}.xml")),
+    fmi_core::golden::check_model_files::<M, Fmi3>(
+        dir,
+        equations_html,
         &xml::model_description::<M>()?,
-    )?;
-    fmi_core::golden::check(
-        &dir.join(format!("{id}.html")),
-        &fmi_core::doc::documentation_html::<M, Fmi3>(equations_html),
     )
 }

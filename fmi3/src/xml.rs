@@ -23,17 +23,15 @@ pub fn model_description<M: Model>() -> Result<String, String> {
         &mut w,
         "fmiModelDescription",
         &[
-            ("fmiVersion", "3.0".into()),
-            ("modelName", info.model_name.into()),
-            ("instantiationToken", Fmi3::token::<M>()),
-            ("description", info.description.into()),
-            ("author", info.author.into()),
-            ("version", info.version.into()),
-            ("copyright", info.copyright.into()),
-            ("license", info.license.into()),
-            ("generationTool", GENERATION_TOOL.into()),
-            ("variableNamingConvention", "flat".into()),
-        ],
+            vec![("fmiVersion", "3.0".to_string())],
+            root_attributes(
+                info,
+                "instantiationToken",
+                Fmi3::token::<M>(),
+                GENERATION_TOOL,
+            ),
+        ]
+        .concat(),
     );
     empty(
         &mut w,
@@ -60,17 +58,18 @@ pub fn model_description<M: Model>() -> Result<String, String> {
 
     let vars = all_variables::<M>();
     start(&mut w, "ModelVariables", &[]);
-    empty(
-        &mut w,
-        "Float64",
-        &[
-            ("name", "time".into()),
-            ("valueReference", TIME_VR.to_string()),
-            ("description", "Simulation time, s".into()),
-            ("causality", "independent".into()),
-            ("variability", "continuous".into()),
-        ],
-    );
+    let mut time = vec![
+        ("name", "time".to_string()),
+        ("valueReference", TIME_VR.to_string()),
+        ("description", "Simulation time, s".into()),
+        ("causality", "independent".into()),
+        ("variability", "continuous".into()),
+    ];
+    // Its unit where UnitDefinitions has it (it lists the units the variables use).
+    if vars.iter().any(|(_, v)| v.unit == Some("s")) {
+        time.push(("unit", "s".into()));
+    }
+    empty(&mut w, "Float64", &time);
     for &(index, v) in &vars {
         let mut attrs = vec![
             ("name", v.name.to_string()),
@@ -102,22 +101,9 @@ pub fn model_description<M: Model>() -> Result<String, String> {
         ("InitialUnknown", &structure.initial_unknowns),
     ] {
         for u in unknowns {
-            let list = |f: &dyn Fn(usize) -> String| {
-                u.dependencies
-                    .iter()
-                    .map(|&d| f(d))
-                    .collect::<Vec<_>>()
-                    .join(" ")
-            };
-            empty(
-                &mut w,
-                element,
-                &[
-                    ("valueReference", vr_at(u.index).to_string()),
-                    ("dependencies", list(&|d| vr_at(d).to_string())),
-                    ("dependenciesKind", list(&|_| "dependent".into())),
-                ],
-            );
+            let mut attrs = vec![("valueReference", vr_at(u.index).to_string())];
+            attrs.extend(dependency_attributes(u, |d| vr_at(d).to_string()));
+            empty(&mut w, element, &attrs);
         }
     }
     end(&mut w, "ModelStructure");

@@ -658,3 +658,39 @@ fn the_model_description_is_fmi_3_with_time_and_value_references_by_type() {
     );
     assert!(xml.contains(r#"hasEventMode="false""#));
 }
+
+#[test]
+fn start_values_are_served_in_instantiated_and_computed_ones_are_refused_by_name() {
+    let c = instantiate_with(&token(), false);
+    let (k, x) = (
+        vr(fmi_core::Kind::Real, R::k.vr()),
+        vr(fmi_core::Kind::Real, R::x.vr()),
+    );
+    // SAFETY: a live instance.
+    unsafe {
+        assert_eq!(get_f64(c, &[k, fmi3::TIME_VR]).unwrap(), vec![2.0, 0.0]);
+        assert_eq!(get_f64(c, &[x]), Err(fmi3Error));
+        assert!(
+            logged("computed at initialization")
+                .iter()
+                .any(|m| m.contains("'x'"))
+        );
+        ffi::free_instance::<Integrator>(c);
+    }
+}
+
+#[test]
+fn a_hash_in_a_message_is_doubled_as_fmi3_wants_a_literal_one() {
+    let c = stepping();
+    // SAFETY: a live instance; the category name is the importer's text, quoted back.
+    unsafe {
+        let odd = [c"log#1#".as_ptr()];
+        assert_eq!(
+            ffi::set_debug_logging::<Integrator>(c, 1, 1, odd.as_ptr()),
+            fmi3Error
+        );
+        let m = logged("unknown log category");
+        assert!(m.iter().any(|m| m.contains("'log##1##'")), "{m:?}");
+        ffi::free_instance::<Integrator>(c);
+    }
+}

@@ -180,11 +180,21 @@ fn pack(a: &Args) -> Result<(), String> {
         }
         entries.push((name, read(path)?));
     }
+    // FMI 3.0 keeps the icon in terminalsAndIcons/ and wants an entry point license.txt in
+    // documentation/licenses/ (our index, README.txt, serves as both).
     if let Some(icon) = &a.icon {
-        entries.push(("model.png".into(), read(icon)?));
+        let name = if version == "3.0" {
+            "terminalsAndIcons/icon.png"
+        } else {
+            "model.png"
+        };
+        entries.push((name.into(), read(icon)?));
     }
     if let Some(dir) = &a.licenses {
         for (name, data) in files_under(dir)? {
+            if version == "3.0" && name == "README.txt" {
+                entries.push(("documentation/licenses/license.txt".into(), data.clone()));
+            }
             entries.push((format!("documentation/licenses/{name}"), data));
         }
     }

@@ -95,7 +95,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="2.0" stepSize="0.0001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="0" description="Simulation time, s" causality="independent" variability="continuous"/>
+    <Float64 name="time" valueReference="0" description="Simulation time, s" causality="independent" variability="continuous" unit="s"/>
     <Float64 name="r0" valueReference="1" description="Rolling radius of the wheels (860 mm worn LMA wheel). [S][P] 153.7 rad/s rotor = 100 km/h" causality="parameter" variability="fixed" initial="exact" unit="m" displayUnit="mm" min="0.00043" max="430.0" start="0.43"/>
     <Float64 name="b0" valueReference="2" description="Half distance of the wheel-rail contact points. [S]" causality="parameter" variability="fixed" initial="exact" unit="m" displayUnit="mm" min="0.0007465000000000001" max="746.5" start="0.7465"/>
     <Float64 name="l_t" valueReference="3" description="Half wheelbase of a bogie. [S]" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.00125" max="1250.0" start="1.25"/>

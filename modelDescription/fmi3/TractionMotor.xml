@@ -67,7 +67,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="0.5" stepSize="0.0001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="0" description="Simulation time, s" causality="independent" variability="continuous"/>
+    <Float64 name="time" valueReference="0" description="Simulation time, s" causality="independent" variability="continuous" unit="s"/>
     <Float64 name="Rs" valueReference="1" description="Stator resistance per phase, Ohm. [E] typical for a 300 kW traction motor (0.10-0.15 changes little)" causality="parameter" variability="fixed" initial="exact" unit="Ohm" displayUnit="mOhm" min="0.0001" max="10.0" start="0.12"/>
     <Float64 name="Rr" valueReference="2" description="Rotor resistance per phase referred to the stator, Ohm. [E] from the 2 Hz rated slip of a 300 kW, 2000 V, 140 Hz, 4140 rpm MT205-class nameplate [M]" causality="parameter" variability="fixed" initial="exact" unit="Ohm" displayUnit="mOhm" min="0.0001" max="10.0" start="0.166"/>
     <Float64 name="Lls" valueReference="3" description="Stator leakage inductance, H (Ls = Lm + Lls). [E] from the 1400 A start-up peak = psi/(sigma*Ls)" causality="parameter" variability="fixed" initial="exact" unit="H" displayUnit="mH" min="1e-6" max="0.1" start="0.0012"/>
@@ -182,8 +182,8 @@
     <InitialUnknown valueReference="35" dependencies="" dependenciesKind=""/>
     <InitialUnknown valueReference="36" dependencies="" dependenciesKind=""/>
     <InitialUnknown valueReference="37" dependencies="" dependenciesKind=""/>
-    <InitialUnknown valueReference="38" dependencies="16 100000" dependenciesKind="dependent dependent"/>
-    <InitialUnknown valueReference="39" dependencies="10" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="38" dependencies="16 18 31 100000 200000" dependenciesKind="dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="39" dependencies="9 10 21 31 100000 200000" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="40" dependencies="" dependenciesKind=""/>
     <InitialUnknown valueReference="41" dependencies="" dependenciesKind=""/>
     <InitialUnknown valueReference="42" dependencies="" dependenciesKind=""/>
@@ -200,8 +200,8 @@
     <InitialUnknown valueReference="53" dependencies="" dependenciesKind=""/>
     <InitialUnknown valueReference="54" dependencies="" dependenciesKind=""/>
     <InitialUnknown valueReference="55" dependencies="" dependenciesKind=""/>
-    <InitialUnknown valueReference="56" dependencies="8 31" dependenciesKind="dependent dependent"/>
-    <InitialUnknown valueReference="57" dependencies="8 31 100000" dependenciesKind="dependent dependent dependent"/>
+    <InitialUnknown valueReference="56" dependencies="8 31 200000" dependenciesKind="dependent dependent dependent"/>
+    <InitialUnknown valueReference="57" dependencies="8 31 100000 200000" dependenciesKind="dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="58" dependencies="" dependenciesKind=""/>
     <InitialUnknown valueReference="59" dependencies="8 31" dependenciesKind="dependent dependent"/>
     <InitialUnknown valueReference="60" dependencies="" dependenciesKind=""/>
@@ -211,7 +211,7 @@
     <InitialUnknown valueReference="100004" dependencies="" dependenciesKind=""/>
     <InitialUnknown valueReference="100005" dependencies="" dependenciesKind=""/>
     <InitialUnknown valueReference="100006" dependencies="" dependenciesKind=""/>
-    <InitialUnknown valueReference="100007" dependencies="100000" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="100007" dependencies="31 100000 200000" dependenciesKind="dependent dependent dependent"/>
     <InitialUnknown valueReference="100008" dependencies="" dependenciesKind=""/>
   </ModelStructure>
 </fmiModelDescription>
