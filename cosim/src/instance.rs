@@ -411,6 +411,27 @@ impl Instance {
         };
         self.check(function, s)
     }
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Result<()> {
+        assert_eq!(vrs.len(), out.len());
+        let (c, n) = (self.c, vrs.len());
+        // SAFETY (both arms): matching lengths (FMI 2.0's boolean is an int, FMI 3.0's a
+        // C bool).
+        let (function, s) = match &self.fmu.api {
+            Api::Fmi2(f) => {
+                let mut v = vec![0 as c_int; n];
+                let s = unsafe { (f.fmi2GetBoolean)(c, vrs.as_ptr(), n, v.as_mut_ptr()) };
+                out.iter_mut().zip(&v).for_each(|(o, &x)| *o = x != 0);
+                ("fmi2GetBoolean", s)
+            }
+            Api::Fmi3(f) => {
+                let mut v = vec![0u8; n];
+                let s = unsafe { (f.fmi3GetBoolean)(c, vrs.as_ptr(), n, v.as_mut_ptr(), n) };
+                out.iter_mut().zip(&v).for_each(|(o, &x)| *o = x != 0);
+                ("fmi3GetBoolean", s)
+            }
+        };
+        self.check(function, s)
+    }
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<()> {
         let c = self.c;
         // SAFETY (both arms): a live instance and valid output pointers.

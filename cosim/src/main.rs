@@ -1,12 +1,9 @@
-//! `cosim info FMU`, `cosim simulate SCENARIO --output-dir DIR`, `cosim report DIR`,
-//! `cosim high-speed-report DIR`,
-//! `cosim convergence …`, `cosim ssp …`, `cosim lines CSV --from T F…` and
-//! `cosim envelope MOTOR.FMU --output-dir DIR`.
+//! `cosim info FMU`, `cosim simulate SCENARIO --output-dir DIR`, `cosim convergence …` and
+//! `cosim ssp …`: the master, which knows no model (the paper's report is `paper`'s).
 
 use cosim::error::Error;
 use cosim::master::System;
 use cosim::scenario::Scenario;
-use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::atomic::{AtomicBool, AtomicI32, Ordering};
@@ -16,31 +13,7 @@ static STOP: AtomicBool = AtomicBool::new(false);
 /// The first stop signal received (0: none).
 static SIGNAL: AtomicI32 = AtomicI32::new(0);
 
-/// Set once standard output's reader has gone (a closed pipe: `cosim … | head`).
-static STDOUT_GONE: AtomicBool = AtomicBool::new(false);
-
-/// Writes to standard output, and nothing more, quietly, once its reader has gone: the
-/// command goes on (its files are written) and succeeds.
-fn emit(text: std::fmt::Arguments) -> Result<(), Error> {
-    if STDOUT_GONE.load(Ordering::Relaxed) {
-        return Ok(());
-    }
-    let mut out = std::io::stdout().lock();
-    match out.write_fmt(text).and_then(|()| out.flush()) {
-        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => {
-            STDOUT_GONE.store(true, Ordering::Relaxed);
-            Ok(())
-        }
-        r => r.map_err(|e| Error::Io(format!("cannot write to standard output: {e}"))),
-    }
-}
-
-/// `print!` through [`emit`], returning its error from the enclosing function.
-macro_rules! out {
-    ($($arg:tt)*) => {
-        emit(format_args!($($arg)*))?
-    };
-}
+use cosim::out;
 
 macro_rules! stop_signals {
     ($($signal:ident),*) => {
@@ -221,138 +194,6 @@ fn ssp(scenario: &Path, out: &Path) -> Result<(), Error> {
 }
 
 /// Writes `md` as `dir/report.md` and names what was written.
-fn write_report(dir: &Path, md: &str, figures: &[PathBuf]) -> Result<(), Error> {
-    for p in figures {
-        out!("wrote {}\n", p.display());
-    }
-    let path = dir.join("report.md");
-    std::fs::write(&path, md)
-        .map_err(|e| Error::Io(format!("cannot write {}: {e}", path.display())))?;
-    out!("{md}");
-    out!("wrote {}\n", path.display());
-    Ok(())
-}
-
-fn report(dir: &Path) -> Result<(), Error> {
-    let figures = cosim::plots::paper_cycle(dir)?;
-    let md = cosim::report::paper_cycle(dir, &figures)?;
-    write_report(dir, &md, &figures)
-}
-
-fn high_speed_report(dir: &Path) -> Result<(), Error> {
-    let (md, figures) = cosim::high_speed::report(dir)?;
-    write_report(dir, &md, &figures)
-}
-
-/// Half width of the window `cosim lines` searches around each frequency, Hz.
-const LINE_TOL: f64 = 2.0;
-
-/// Spectral lines in every column of a recording from `from` seconds on: the Welch
-/// amplitude at each frequency (±[`LINE_TOL`]) and its ratio to the noise around it
-/// ([`cosim::analysis::line`]).
-fn lines(csv: &Path, from: &str, freqs: &[String]) -> Result<(), Error> {
-    let bad = |what: &str, x: &str| Error::Io(format!("{what} '{x}' is not a number"));
-    let from: f64 = from.parse().map_err(|_| bad("--from", from))?;
-    let freqs = freqs
-        .iter()
-        .map(|f| f.parse::<f64>().map_err(|_| bad("frequency", f)))
-        .collect::<Result<Vec<f64>, Error>>()?;
-    let table = cosim::report::Table::read(csv)?;
-    let t = table.col("time")?;
-    let range = cosim::analysis::window(t, from, f64::INFINITY);
-    if range.len() < 4 || t.len() < 2 {
-        return Err(Error::Io(format!(
-            "{}: too few samples after t = {from} s",
-            csv.display()
-        )));
-    }
-    let dt = (t[range.end - 1] - t[range.start]) / (range.len() - 1) as f64;
-    let nyquist = 0.5 / dt;
-    if let Some(f) = freqs
-        .iter()
-        .find(|&&f| !(f >= LINE_TOL && f + LINE_TOL <= nyquist))
-    {
-        return Err(Error::Io(format!(
-            "frequency {f} Hz is outside {LINE_TOL} … {} Hz (the recording's Nyquist frequency less the ±{LINE_TOL} Hz window)",
-            nyquist - LINE_TOL
-        )));
-    }
-    // Every line first: a frequency without a noise estimate fails before any output.
-    let mut rows = Vec::new();
-    for (name, x) in table.columns.iter().filter(|(n, _)| *n != "time") {
-        let cells = freqs
-            .iter()
-            .map(|&f| cosim::analysis::line(&x[range.clone()], dt, f, LINE_TOL))
-            .collect::<Result<Vec<_>, String>>()
-            .map_err(|m| Error::Io(format!("{}: {m}", csv.display())))?;
-        rows.push((name, cells));
-    }
-    out!("amplitude (in the column's unit) and ratio to the noise around, at each frequency\n");
-    out!("{:<24}", "column");
-    for f in &freqs {
-        out!("{:>22}", format!("{f} Hz"));
-    }
-    out!("\n");
-    for (name, cells) in rows {
-        out!("{name:<24}");
-        for (a, r) in cells {
-            out!("{:>22}", format!("{a:.3e} {r:6.2}x"));
-        }
-        out!("\n");
-    }
-    Ok(())
-}
-
-/// `cosim envelope FMU --output-dir DIR [--speeds N] [--set PARAMETER=VALUE]…`.
-fn envelope(fmu: &Path, out: &Path, options: &[String]) -> Result<(), Error> {
-    let mut speeds = 25;
-    let mut set = Vec::new();
-    let mut rest = options.iter();
-    while let Some(option) = rest.next() {
-        let value = rest
-            .next()
-            .ok_or_else(|| Error::Io(format!("{option} needs a value")))?;
-        match option.as_str() {
-            "--speeds" => {
-                speeds = value
-                    .parse()
-                    .map_err(|_| Error::Io(format!("--speeds '{value}' is not a count")))?
-            }
-            "--set" => set.push(value.clone()),
-            _ => return Err(Error::Io(format!("unknown option '{option}'"))),
-        }
-    }
-    let sweep = cosim::envelope::sweep(fmu, &set, speeds)?;
-    out!(
-        "{:>10} {:>9} {:>10} {:>10} {:>9} {:>9} {:>8} {:>6}\n",
-        "omega",
-        "command",
-        "T_e",
-        "T_limit",
-        "P_mech",
-        "i_s RMS",
-        "psi_s",
-        "limit"
-    );
-    for r in &sweep.rows {
-        out!(
-            "{:>10.1} {:>9} {:>10.1} {:>10.1} {:>8.1}k {:>9.1} {:>8.3} {:>6}\n",
-            r[0],
-            if r[1] > 0.0 { "motoring" } else { "braking" },
-            r[2],
-            r[1] * r[3],
-            r[4] / 1e3,
-            r[6],
-            r[8],
-            r[11]
-        );
-    }
-    for p in cosim::envelope::write(&sweep, out)? {
-        out!("wrote {}\n", p.display());
-    }
-    Ok(())
-}
-
 fn main() -> ExitCode {
     // A file-size limit (RLIMIT_FSIZE) is then a write error naming the file, not a kill.
     // SAFETY: ignoring a signal.
@@ -363,23 +204,15 @@ fn main() -> ExitCode {
         Some("simulate") if args.len() >= 4 && args[2] == "--output-dir" => {
             simulate(Path::new(&args[1]), &PathBuf::from(&args[3]), &args[4..])
         }
-        Some("report") if args.len() == 2 => report(Path::new(&args[1])),
-        Some("high-speed-report") if args.len() == 2 => high_speed_report(Path::new(&args[1])),
         Some("ssp") if args.len() == 3 => ssp(Path::new(&args[1]), Path::new(&args[2])),
         Some("convergence")
             if args.len() == 6 && args[2] == "--output-dir" && args[4] == "--variable" =>
         {
             convergence(Path::new(&args[1]), &PathBuf::from(&args[3]), &args[5])
         }
-        Some("envelope") if args.len() >= 4 && args[2] == "--output-dir" => {
-            envelope(Path::new(&args[1]), &PathBuf::from(&args[3]), &args[4..])
-        }
-        Some("lines") if args.len() >= 5 && args[2] == "--from" => {
-            lines(Path::new(&args[1]), &args[3], &args[4..])
-        }
         _ => {
             eprintln!(
-                "usage: cosim info FMU\n       cosim simulate SCENARIO --output-dir DIR [--stop-time SECONDS] [--set INSTANCE.PARAMETER=VALUE]...\n       cosim report DIR   (the paper cycle's figures and report.md from its recording)\n       cosim high-speed-report DIR   (figures and report.md of a scenarios/high-speed.toml run)\n       cosim convergence SCENARIO --output-dir DIR --variable INSTANCE.VARIABLE\n       cosim ssp SCENARIO OUT.ssp\n       cosim lines CSV --from SECONDS FREQUENCY...   (spectral lines: Welch amplitude and ratio to the noise around)\n       cosim envelope MOTOR.FMU --output-dir DIR [--speeds N] [--set PARAMETER=VALUE]...   (torque-speed envelope: CSV and figure)"
+                "usage: cosim info FMU\n       cosim simulate SCENARIO --output-dir DIR [--stop-time SECONDS] [--set INSTANCE.PARAMETER=VALUE]...\n       cosim convergence SCENARIO --output-dir DIR --variable INSTANCE.VARIABLE\n       cosim ssp SCENARIO OUT.ssp\n(the paper's report, figures, envelope and spectral lines: `paper --help`)"
             );
             return ExitCode::from(2);
         }

@@ -116,6 +116,9 @@ pub struct Summary {
     pub in_fmus: f64,
     /// Start time of each phase entered, with its name.
     pub phases: Vec<(String, f64)>,
+    /// Every instance's parameter and calculated-parameter values after initialisation
+    /// (instance, variable, value; booleans as 0 or 1).
+    pub parameters: Vec<(String, String, f64)>,
     pub outputs: Vec<PathBuf>,
 }
 
@@ -139,7 +142,16 @@ impl Summary {
                 self.simulated, self.wall, self.in_fmus
             ),
         )?;
-        self.outputs.extend([phases, run]);
+        let rows: String = self
+            .parameters
+            .iter()
+            .map(|(i, v, x)| format!("\"{i}\",\"{v}\",{x:?}\n"))
+            .collect();
+        let parameters = out.write(
+            crate::output::PARAMETERS,
+            &format!("\"instance\",\"variable\",\"value\"\n{rows}"),
+        )?;
+        self.outputs.extend([phases, run, parameters]);
         Ok(())
     }
 }
@@ -399,6 +411,40 @@ impl System {
         slot
     }
 
+    /// Every instance's parameters and calculated parameters as they are after
+    /// initialisation, for `parameters.csv`: what a report needs of the models' constants
+    /// (a tooth count, a ratio) without knowing the models.
+    fn parameter_values(&mut self) -> Result<Vec<(String, String, f64)>> {
+        let mut rows = Vec::new();
+        for inst in &mut self.instances {
+            let md = inst.fmu.md().clone();
+            for v in md.variables.iter().filter(|v| {
+                matches!(v.causality.as_str(), "parameter" | "calculatedParameter") && !v.array
+            }) {
+                let x = match v.kind {
+                    Kind::Real => {
+                        let mut x = [0.0];
+                        inst.get_real(&[v.value_reference], &mut x)?;
+                        x[0]
+                    }
+                    Kind::Integer | Kind::Enumeration => {
+                        let mut n = [0];
+                        inst.get_integer(&[v.value_reference], &mut n)?;
+                        f64::from(n[0])
+                    }
+                    Kind::Boolean => {
+                        let mut b = [false];
+                        inst.get_boolean(&[v.value_reference], &mut b)?;
+                        f64::from(u8::from(b[0]))
+                    }
+                    Kind::String | Kind::Other => continue,
+                };
+                rows.push((inst.name.clone(), v.name.clone(), x));
+            }
+        }
+        Ok(rows)
+    }
+
     fn refresh(&mut self, inst: usize) -> Result<()> {
         self.reads[inst].fetch(&mut self.instances[inst], &mut self.cache)
     }
@@ -503,6 +549,7 @@ impl System {
             wall: 0.0,
             in_fmus: 0.0,
             phases: Vec::new(),
+            parameters: self.parameter_values()?,
             outputs: Vec::new(),
         };
         let stop_time = self.scenario.simulation.stop_time;
@@ -767,7 +814,7 @@ impl Sampler {
 
     #[inline]
     fn next(&mut self) -> bool {
-        crate::analysis::xorshift64(&mut self.0) <= u64::MAX / TIMING_STRIDE
+        crate::rng::xorshift64(&mut self.0) <= u64::MAX / TIMING_STRIDE
     }
 }
 

@@ -15,11 +15,13 @@ pub const LOCK: &str = ".cosim.lock";
 pub const PHASES: &str = "phases.csv";
 /// The run's simulated and wall time, written by the master.
 pub const RUN: &str = "run.csv";
+/// Every instance's parameter values after initialisation, written by the master.
+pub const PARAMETERS: &str = "parameters.csv";
 /// The FMUs' messages of the run (warnings and errors where they declare categories for
 /// them), one line each, prefixed by the instance.
 pub const LOG: &str = "fmu.log";
 /// File names the master writes itself: no recording may take them.
-pub const RESERVED: [&str; 3] = [PHASES, RUN, LOG];
+pub const RESERVED: [&str; 4] = [PHASES, RUN, PARAMETERS, LOG];
 
 /// How often a lock is taken again when the file it locked was removed meanwhile (by a
 /// run that ended between our open and our lock).

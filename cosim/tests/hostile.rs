@@ -1,7 +1,8 @@
 //! The master against hostile input (issue 9): scenarios that would write outside their
 //! folder, destroy earlier results, run silently wrong or break references; a concurrent
 //! run into the same folder; model descriptions and FMUs that lie (a huge or a shared value
-//! reference, no instance, invalid statuses); recordings that crashed or hung the report;
+//! reference, no instance, invalid statuses) (the report's hostile recordings are in
+//! `paper/tests/cli.rs`);
 //! a closed standard output. Every input is written into a scratch folder removed
 //! afterwards.
 
@@ -97,7 +98,7 @@ fn a_bad_scenario_leaves_earlier_results_untouched() {
     let dir = tmp("keep");
     let out = dir.join("out");
     run(&scenario(&dir, SHORT, &coupling()), &out).unwrap();
-    let files = ["phases.csv", "r.csv", "run.csv"];
+    let files = ["parameters.csv", "phases.csv", "r.csv", "run.csv"];
     // No temporary file or lock is left behind.
     assert_eq!(listing(&out), files);
     let contents = || -> Vec<Vec<u8>> {
@@ -189,7 +190,10 @@ fn a_second_run_into_a_held_output_folder_fails_and_the_first_replaces_files_who
     let first = first.wait_with_output().unwrap();
     assert!(one_line_failure(&first).contains("interrupted at t = "));
     assert!(!lock.exists(), "the lock file is left behind");
-    assert_eq!(listing(&out), ["phases.csv", "r.csv", "run.csv"]);
+    assert_eq!(
+        listing(&out),
+        ["parameters.csv", "phases.csv", "r.csv", "run.csv"]
+    );
     assert!(csv(&out.join("r.csv")).1.len() > 1);
 }
 
@@ -543,113 +547,6 @@ fn instance_names_that_break_references_or_headers_are_refused() {
     }
 }
 
-/// Writes `rows` of `columns` sampled every `dt` from 0 to `end` s into `dir/name`.
-fn synthetic(dir: &Path, name: &str, columns: &[&str], dt: f64, end: f64) {
-    let mut text = columns
-        .iter()
-        .map(|c| format!("\"{c}\""))
-        .collect::<Vec<_>>()
-        .join(",");
-    text.push('\n');
-    let n = (end / dt).round() as usize;
-    for k in 0..=n {
-        let t = k as f64 * dt;
-        let row: Vec<String> = std::iter::once(t)
-            .chain((1..columns.len()).map(|c| (c as f64 * 0.7 + 50.0 * t).sin()))
-            .map(|x| x.to_string())
-            .collect();
-        text += &row.join(",");
-        text.push('\n');
-    }
-    std::fs::write(dir.join(name), text).unwrap();
-}
-
-/// The files `cosim report` reads, of a paper cycle whose four phases start at 0, 30, 50
-/// and 100 s and whose recording ends at `end`.
-fn paper_cycle_run(dir: &Path, end: f64) {
-    let cycle = [
-        "time",
-        "car.v",
-        "motor1.T_e",
-        "motor1.T_ref",
-        "motor1.omega_rotor",
-        "motor1.f_s",
-        "motor1.P_grid",
-    ];
-    let currents = [
-        "time",
-        "motor1.i_s_a",
-        "motor1.i_s_b",
-        "motor1.i_s_c",
-        "motor1.i_r_a",
-        "motor1.i_r_b",
-        "motor1.i_r_c",
-    ];
-    synthetic(dir, "cycle.csv", &cycle, 1e-2, end);
-    synthetic(dir, "currents.csv", &currents, 5e-3, end);
-    std::fs::write(
-        dir.join("phases.csv"),
-        "\"phase\",\"start\"\n\"a\",0\n\"b\",30\n\"c\",50\n\"d\",100\n",
-    )
-    .unwrap();
-    std::fs::write(
-        dir.join("run.csv"),
-        format!("\"simulated\",\"wall\",\"in_fmus\"\n{end},10,9\n"),
-    )
-    .unwrap();
-}
-
-#[test]
-fn report_of_a_run_that_ended_early_or_of_one_row_neither_hangs_nor_panics() {
-    let dir = tmp("report");
-    // All four phases entered, ended before the zoom windows of the last (110 … 110.3 s).
-    paper_cycle_run(&dir, 105.0);
-    let out = cosim_within(&["report", dir.to_str().unwrap()], Duration::from_secs(120));
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    assert!(dir.join("fig10_stator_zoom.png").exists() && dir.join("report.md").exists());
-    // One row: no sampling step to read.
-    synthetic(&dir, "currents.csv", &["time", "motor1.i_s_a"], 1.0, 0.0);
-    let out = cosim_within(&["report", dir.to_str().unwrap()], Duration::from_secs(60));
-    let e = one_line_failure(&out);
-    assert!(
-        e.contains("currents.csv: 1 row(s), a sampled signal needs at least 2"),
-        "{e}"
-    );
-}
-
-#[test]
-fn lines_refuses_a_short_row_and_a_frequency_without_a_noise_estimate() {
-    let dir = tmp("lines");
-    synthetic(&dir, "x.csv", &["time", "a.x"], 1e-4, 3.0);
-    let csv_path = dir.join("x.csv");
-    let path = csv_path.to_str().unwrap();
-    let lines = |freqs: &[&str]| {
-        let args: Vec<&str> = ["lines", path, "--from", "1.0"]
-            .into_iter()
-            .chain(freqs.iter().copied())
-            .collect();
-        cosim_within(&args, Duration::from_secs(60))
-    };
-    assert!(lines(&["706"]).status.success());
-    let e = one_line_failure(&lines(&["48.8", "24.4"]));
-    assert!(
-        e.contains("no ±2 Hz window for the noise around 48.8 Hz fits within ±15 % of it"),
-        "{e}"
-    );
-    let mut text = std::fs::read_to_string(&csv_path).unwrap();
-    text.insert_str(text.find('\n').unwrap() + 1, "0.5\n");
-    std::fs::write(&csv_path, text).unwrap();
-    let e = one_line_failure(&lines(&["706"]));
-    assert!(
-        e.contains(&format!("{path}:2: 1 value(s) under a header of 2 columns")),
-        "{e}"
-    );
-}
-
 /// A pipe whose reader has gone: every write to it fails with EPIPE.
 fn closed_pipe() -> Stdio {
     let mut fds = [0; 2];
@@ -683,7 +580,10 @@ fn a_closed_standard_output_neither_panics_nor_loses_files() {
         .output()
         .unwrap();
     assert!(out.status.success() && out.stderr.is_empty(), "{out:?}");
-    assert_eq!(listing(&out_dir), ["phases.csv", "r.csv", "run.csv"]);
+    assert_eq!(
+        listing(&out_dir),
+        ["parameters.csv", "phases.csv", "r.csv", "run.csv"]
+    );
 }
 
 #[test]

@@ -271,48 +271,6 @@ fn gauss_seidel_and_jacobi_agree_to_the_coupling_delay() {
 }
 
 #[test]
-fn lines_command_finds_a_recorded_tone_and_names_a_missing_file() {
-    let dir = tmp("lines");
-    let mut text = String::from("\"time\",\"a.tone\",\"a.noise\"\n");
-    let mut s = 0x2545_F491_4F6C_DD1Du64;
-    for k in 0..30_000 {
-        let noise = (cosim::analysis::xorshift64(&mut s) >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
-        let t = k as f64 * 1e-4;
-        let tone = 0.5 * (2.0 * std::f64::consts::PI * 706.0 * t).sin() + noise;
-        text += &format!("{t},{tone},{noise}\n");
-    }
-    let csv = dir.join("x.csv");
-    std::fs::write(&csv, text).unwrap();
-    let cosim = env!("CARGO_BIN_EXE_cosim");
-    let out = std::process::Command::new(cosim)
-        .args(["lines", csv.to_str().unwrap(), "--from", "0.5", "706"])
-        .output()
-        .unwrap();
-    assert!(out.status.success());
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    let ratio = |col: &str| -> f64 {
-        let l = stdout.lines().find(|l| l.starts_with(col)).unwrap();
-        l.split_whitespace()
-            .last()
-            .unwrap()
-            .trim_end_matches('x')
-            .parse()
-            .unwrap()
-    };
-    assert!(ratio("a.tone") > 10.0 && ratio("a.noise") < 2.0, "{stdout}");
-    let out = std::process::Command::new(cosim)
-        .args(["lines", "/nonexistent.csv", "--from", "0", "706"])
-        .output()
-        .unwrap();
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(
-        !out.status.success() && stderr.contains("/nonexistent.csv"),
-        "{stderr}"
-    );
-    assert_eq!(stderr.lines().count(), 1, "{stderr}");
-}
-
-#[test]
 fn simulate_takes_stop_time_and_parameter_overrides_from_the_command_line() {
     let dir = tmp("cli");
     let body = "[simulation]\nstep = 1e-4\nstop_time = 10.0\n[[record]]\nfile = \"r.csv\"\ninterval = 1e-3\nvariables = [\"car.v\"]\n";

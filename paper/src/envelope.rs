@@ -1,4 +1,4 @@
-//! `cosim envelope FMU --output-dir DIR`: the drive's torque–speed envelope as a user asks
+//! `paper envelope FMU --output-dir DIR`: the drive's torque–speed envelope as a user asks
 //! for it. The TractionMotor FMU runs in torque control at fixed rotor speeds from standstill
 //! to its `omega_max`, motoring and braking at a command beyond the drive's torque (1.2 ×
 //! `T_max`), each from an unmagnetised start (a flying start); after [`SETTLE`] seconds the
@@ -6,10 +6,10 @@
 //! and `envelope.png` (torque, power, current and flux over speed with the FMU's own
 //! `T_limit`).
 
-use crate::error::{Error, Result};
-use crate::fmu::Fmu;
-use crate::instance::Instance;
-use crate::md::Kind;
+use cosim::error::{Error, Result};
+use cosim::fmu::Fmu;
+use cosim::instance::Instance;
+use cosim::md::Kind;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
@@ -58,7 +58,7 @@ fn vr(fmu: &Fmu, name: &str) -> Result<u32> {
         .map(|v| v.value_reference)
         .ok_or_else(|| {
             Error::Io(format!(
-                "{}: no variable '{name}' (cosim envelope needs a TractionMotor FMU)",
+                "{}: no variable '{name}' (paper envelope needs a TractionMotor FMU)",
                 fmu.md().model_name
             ))
         })
@@ -196,7 +196,7 @@ pub fn write(sweep: &Sweep, out: &Path) -> Result<Vec<PathBuf>> {
         .map_err(|e| Error::Io(format!("cannot create {}: {e}", out.display())))?;
     let csv = out.join("envelope.csv");
     let columns: Vec<String> = COLUMNS.iter().map(|c| c.to_string()).collect();
-    let mut w = crate::csv::CsvWriter::create(&csv, &columns)?;
+    let mut w = cosim::csv::CsvWriter::create(&csv, &columns)?;
     for r in &sweep.rows {
         w.row(r.iter().copied())?;
     }

@@ -1,12 +1,12 @@
-//! `cosim high-speed-report DIR`: figures and report.md of a `scenarios/high-speed.toml` run
+//! `paper high-speed-report DIR`: figures and report.md of a `scenarios/high-speed.toml` run
 //! (traction from rest to the maximum speed, cruise, regenerative braking): times to
 //! 100 / 200 / 300 km/h, the torque and power delivered over speed against the envelope
 //! (`T_limit`, the FMU's own), stator current and flux over speed, and the energy drawn
 //! from and fed back into the DC link.
 
-use crate::error::{Error, Result};
 use crate::plots::{PHASES, Series, Xy, figure, panel, xy_panel};
-use crate::report::{Table, phase_starts};
+use crate::recording::{Table, phase_starts};
+use cosim::error::{Error, Result};
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
 
@@ -207,7 +207,7 @@ pub fn report(dir: &Path) -> Result<(String, Vec<PathBuf>)> {
     w(
         &mut md,
         format!(
-            "# High-speed run: the drive over its whole range\n\nComputed by `cosim high-speed-report` from the run in this folder (`scenarios/high-speed.toml`: four motors with their default envelope, phases start at {:.1}, {:.1}, {:.1}, {:.1} s).\n\n",
+            "# High-speed run: the drive over its whole range\n\nComputed by `paper high-speed-report` from the run in this folder (`scenarios/high-speed.toml`: four motors with their default envelope, phases start at {:.1}, {:.1}, {:.1}, {:.1} s).\n\n",
             st[0], st[1], st[2], st[3]
         ),
     );

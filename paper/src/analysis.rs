@@ -76,18 +76,6 @@ pub fn dominant_frequency(x: &[f64], dt: f64, lo: f64, hi: f64, step: f64) -> f6
     lo + (k as f64 + d) * step
 }
 
-/// The next number of Marsaglia's xorshift64 sequence from `state` (not 0): reproducible
-/// pseudo-random numbers for the master's choice of timed steps and for synthetic test
-/// signals.
-pub fn xorshift64(state: &mut u64) -> u64 {
-    let mut x = *state;
-    x ^= x << 13;
-    x ^= x >> 7;
-    x ^= x << 17;
-    *state = x;
-    x
-}
-
 /// Welch's averaged amplitude spectrum of uniformly sampled `x` (step `dt`): Hann-windowed
 /// segments of `seg` samples overlapping by half, power averaged over the segments, scaled
 /// so that a sinusoid of amplitude A at a bin's frequency reads A. Returns the bin spacing
@@ -210,7 +198,7 @@ mod tests {
     /// Gaussian white noise of unit variance (xorshift64 and Box–Muller: reproducible).
     fn noise(n: usize, seed: u64) -> Vec<f64> {
         let mut s = seed;
-        let mut uniform = || (xorshift64(&mut s) >> 11) as f64 / (1u64 << 53) as f64;
+        let mut uniform = || (cosim::rng::xorshift64(&mut s) >> 11) as f64 / (1u64 << 53) as f64;
         (0..n)
             .map(|_| {
                 let (u, v) = (uniform().max(1e-300), uniform());

@@ -3,8 +3,8 @@
 //! system fonts. Long signals are drawn as min/max envelopes per pixel column.
 
 use crate::analysis::{rms, window};
-use crate::error::{Error, Result};
-use crate::report::Table;
+use crate::recording::Table;
+use cosim::error::{Error, Result};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use rustfft::FftPlanner;
@@ -296,7 +296,8 @@ fn windowed_rms(t: &[f64], x: &[f64], w: f64) -> (Vec<f64>, Vec<f64>) {
 pub fn paper_cycle(dir: &Path) -> Result<Vec<PathBuf>> {
     let cyc = Table::read(&dir.join("cycle.csv"))?;
     let cur = Table::read(&dir.join("currents.csv"))?;
-    let st = crate::report::phase_starts(dir)?;
+    let phases = crate::recording::phases(dir)?;
+    let start_of = |name: &str| phases.iter().find(|(n, _)| n == name).map(|p| p.1);
     let (t, tc) = (cyc.col("time")?, cur.col("time")?);
     let end = *t.last().unwrap_or(&0.0);
     let dt = cur.step()?;
@@ -368,14 +369,18 @@ pub fn paper_cycle(dir: &Path) -> Result<Vec<PathBuf>> {
             )
         })?;
         out.push(p);
-        let zooms = [
-            ("traction start", 0.0, 1.0),
-            ("100 km/h", st[1] + 10.0, st[1] + 10.2),
-            ("braking start", st[2], st[2] + 1.0),
-            ("40 km/h", st[3] + 10.0, st[3] + 10.3),
-        ];
+        // The paper's zooms, in the phases of the paper cycle the run has.
+        let zooms: Vec<(&str, f64, f64)> = [
+            ("traction start", "traction", 0.0, 1.0),
+            ("100 km/h", "constant 100 km/h", 10.0, 10.2),
+            ("braking start", "braking", 0.0, 1.0),
+            ("40 km/h", "constant 40 km/h", 10.0, 10.3),
+        ]
+        .into_iter()
+        .filter_map(|(what, phase, a, b)| start_of(phase).map(|t| (what, t + a, t + b)))
+        .collect();
         let p = dir.join(format!("fig{zoom_fig}_{name}_zoom.png"));
-        figure(&p, 4, 1, |a| {
+        figure(&p, zooms.len().max(1), 1, |a| {
             for (k, (what, z0, z1)) in zooms.iter().enumerate() {
                 panel(
                     &a[k],

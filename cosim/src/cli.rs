@@ -1,0 +1,33 @@
+//! What the command-line programs over the master share: writing to standard output so that
+//! a reader that went away (`cosim … | head`) ends the output quietly and not the command.
+
+use crate::error::Error;
+use std::io::Write;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+/// Set once standard output's reader has gone.
+static STDOUT_GONE: AtomicBool = AtomicBool::new(false);
+
+/// Writes to standard output, and nothing more, quietly, once its reader has gone: the
+/// command goes on (its files are written) and succeeds.
+pub fn emit(text: std::fmt::Arguments) -> Result<(), Error> {
+    if STDOUT_GONE.load(Ordering::Relaxed) {
+        return Ok(());
+    }
+    let mut out = std::io::stdout().lock();
+    match out.write_fmt(text).and_then(|()| out.flush()) {
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => {
+            STDOUT_GONE.store(true, Ordering::Relaxed);
+            Ok(())
+        }
+        r => r.map_err(|e| Error::Io(format!("cannot write to standard output: {e}"))),
+    }
+}
+
+/// `print!` through [`emit`], returning its error from the enclosing function.
+#[macro_export]
+macro_rules! out {
+    ($($arg:tt)*) => {
+        $crate::cli::emit(format_args!($($arg)*))?
+    };
+}

@@ -1,0 +1,224 @@
+//! The `paper` commands on recordings: a paper-cycle run that ended early or has one row
+//! (neither hangs nor panics), spectral lines found in a recorded tone, and refusals that
+//! name the culprit in one line (a short row, a frequency without a noise estimate, a
+//! missing file).
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+const PAPER: &str = env!("CARGO_BIN_EXE_paper");
+
+/// A scratch folder of this test process.
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("paper-test-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// `paper ARGS` with a deadline of `seconds`: its exit code and standard error.
+fn paper_within(args: &[&str], seconds: u64) -> (Option<i32>, String) {
+    let mut child = Command::new(PAPER)
+        .args(args)
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let start = Instant::now();
+    while child.try_wait().unwrap().is_none() {
+        assert!(
+            start.elapsed() < Duration::from_secs(seconds),
+            "paper {args:?} still running after {seconds} s"
+        );
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    let out = child.wait_with_output().unwrap();
+    (
+        out.status.code(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+/// A failed command's single line of standard error.
+fn one_line_failure((code, stderr): (Option<i32>, String)) -> String {
+    assert_eq!(code, Some(1), "{stderr}");
+    assert_eq!(stderr.trim().lines().count(), 1, "{stderr}");
+    stderr
+}
+
+/// Writes `rows` of `columns` sampled every `dt` from 0 to `end` s into `dir/name`.
+fn synthetic(dir: &Path, name: &str, columns: &[&str], dt: f64, end: f64) {
+    let mut text = columns
+        .iter()
+        .map(|c| format!("\"{c}\""))
+        .collect::<Vec<_>>()
+        .join(",");
+    text.push('\n');
+    let n = (end / dt).round() as usize;
+    for k in 0..=n {
+        let t = k as f64 * dt;
+        let row: Vec<String> = std::iter::once(t)
+            .chain((1..columns.len()).map(|c| (c as f64 * 0.7 + 50.0 * t).sin()))
+            .map(|x| x.to_string())
+            .collect();
+        text += &row.join(",");
+        text.push('\n');
+    }
+    std::fs::write(dir.join(name), text).unwrap();
+}
+
+/// The paper cycle's phase names.
+const PAPER_PHASES: [&str; 4] = [
+    "traction",
+    "constant 100 km/h",
+    "braking",
+    "constant 40 km/h",
+];
+
+/// The files `paper report` reads, of a cycle whose four phases `phase_names` start at 0,
+/// 30, 50 and 100 s and whose recording ends at `end`.
+fn paper_cycle_run(dir: &Path, end: f64, phase_names: [&str; 4]) {
+    let cycle = [
+        "time",
+        "car.v",
+        "motor1.T_e",
+        "motor1.T_ref",
+        "motor1.omega_rotor",
+        "motor1.f_s",
+        "motor1.P_grid",
+    ];
+    let currents = [
+        "time",
+        "motor1.i_s_a",
+        "motor1.i_s_b",
+        "motor1.i_s_c",
+        "motor1.i_r_a",
+        "motor1.i_r_b",
+        "motor1.i_r_c",
+    ];
+    synthetic(dir, "cycle.csv", &cycle, 1e-2, end);
+    synthetic(dir, "currents.csv", &currents, 5e-3, end);
+    std::fs::write(
+        dir.join("phases.csv"),
+        format!(
+            "\"phase\",\"start\"\n{}",
+            phase_names
+                .iter()
+                .zip([0, 30, 50, 100])
+                .map(|(n, t)| format!("\"{n}\",{t}\n"))
+                .collect::<String>()
+        ),
+    )
+    .unwrap();
+    std::fs::write(
+        dir.join("parameters.csv"),
+        "\"instance\",\"variable\",\"value\"\n\"car\",\"z_p\",29.0\n",
+    )
+    .unwrap();
+    std::fs::write(
+        dir.join("run.csv"),
+        format!("\"simulated\",\"wall\",\"in_fmus\"\n{end},10,9\n"),
+    )
+    .unwrap();
+}
+
+#[test]
+fn report_of_a_run_that_ended_early_or_of_one_row_neither_hangs_nor_panics() {
+    let dir = tmp("report");
+    // All four phases entered, ended before the zoom windows of the last (110 … 110.3 s).
+    paper_cycle_run(&dir, 105.0, PAPER_PHASES);
+    let (code, stderr) = paper_within(&["report", dir.to_str().unwrap()], 120);
+    assert_eq!(code, Some(0), "{stderr}");
+    assert!(dir.join("fig10_stator_zoom.png").exists() && dir.join("report.md").exists());
+    // One row: no sampling step to read.
+    synthetic(&dir, "currents.csv", &["time", "motor1.i_s_a"], 1.0, 0.0);
+    let e = one_line_failure(paper_within(&["report", dir.to_str().unwrap()], 60));
+    assert!(
+        e.contains("currents.csv: 1 row(s), a sampled signal needs at least 2"),
+        "{e}"
+    );
+}
+
+#[test]
+fn a_cycle_with_other_phases_reports_their_rows_as_not_in_this_run() {
+    let dir = tmp("other-phases");
+    paper_cycle_run(&dir, 150.0, ["start", "traction", "coast", "stop"]);
+    let (code, stderr) = paper_within(&["report", dir.to_str().unwrap()], 120);
+    assert_eq!(code, Some(0), "{stderr}");
+    let md = std::fs::read_to_string(dir.join("report.md")).unwrap();
+    // The traction rows are measured (in the phase of that name), the others are not there.
+    assert!(md.contains("| motor torque, traction plateau |"), "{md}");
+    assert!(md.contains("not in this run (no phase 'braking')"), "{md}");
+    assert!(md.contains("not in this run."), "{md}");
+}
+
+#[test]
+fn lines_refuses_a_short_row_and_a_frequency_without_a_noise_estimate() {
+    let dir = tmp("lines");
+    synthetic(&dir, "x.csv", &["time", "a.x"], 1e-4, 3.0);
+    let csv_path = dir.join("x.csv");
+    let path = csv_path.to_str().unwrap();
+    let lines = |freqs: &[&str]| {
+        let args: Vec<&str> = ["lines", path, "--from", "1.0"]
+            .into_iter()
+            .chain(freqs.iter().copied())
+            .collect();
+        paper_within(&args, 60)
+    };
+    assert_eq!(lines(&["706"]).0, Some(0));
+    let e = one_line_failure(lines(&["48.8", "24.4"]));
+    assert!(
+        e.contains("no ±2 Hz window for the noise around 48.8 Hz fits within ±15 % of it"),
+        "{e}"
+    );
+    let mut text = std::fs::read_to_string(&csv_path).unwrap();
+    text.insert_str(text.find('\n').unwrap() + 1, "0.5\n");
+    std::fs::write(&csv_path, text).unwrap();
+    let e = one_line_failure(lines(&["706"]));
+    assert!(
+        e.contains(&format!("{path}:2: 1 value(s) under a header of 2 columns")),
+        "{e}"
+    );
+}
+
+#[test]
+fn lines_command_finds_a_recorded_tone_and_names_a_missing_file() {
+    let dir = tmp("tone");
+    let mut text = String::from("\"time\",\"a.tone\",\"a.noise\"\n");
+    let mut s = 0x2545_F491_4F6C_DD1Du64;
+    for k in 0..30_000 {
+        let noise = (cosim::rng::xorshift64(&mut s) >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
+        let t = k as f64 * 1e-4;
+        let tone = 0.5 * (2.0 * std::f64::consts::PI * 706.0 * t).sin() + noise;
+        text += &format!("{t},{tone},{noise}\n");
+    }
+    let csv = dir.join("x.csv");
+    std::fs::write(&csv, text).unwrap();
+    let paper = env!("CARGO_BIN_EXE_paper");
+    let out = std::process::Command::new(paper)
+        .args(["lines", csv.to_str().unwrap(), "--from", "0.5", "706"])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let ratio = |col: &str| -> f64 {
+        let l = stdout.lines().find(|l| l.starts_with(col)).unwrap();
+        l.split_whitespace()
+            .last()
+            .unwrap()
+            .trim_end_matches('x')
+            .parse()
+            .unwrap()
+    };
+    assert!(ratio("a.tone") > 10.0 && ratio("a.noise") < 2.0, "{stdout}");
+    let out = std::process::Command::new(paper)
+        .args(["lines", "/nonexistent.csv", "--from", "0", "706"])
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        !out.status.success() && stderr.contains("/nonexistent.csv"),
+        "{stderr}"
+    );
+    assert_eq!(stderr.lines().count(), 1, "{stderr}");
+}
