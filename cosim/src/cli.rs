@@ -31,3 +31,21 @@ macro_rules! out {
         $crate::cli::emit(format_args!($($arg)*))?
     };
 }
+
+/// Parses the command line as `P`; a usage error is one line on standard error naming the
+/// program (`--help` and `--version` print as clap writes them), exit code 2.
+pub fn parse<P: clap::Parser>(program: &str) -> P {
+    match P::try_parse() {
+        Ok(p) => p,
+        Err(e) if !e.use_stderr() => e.exit(),
+        Err(e) => {
+            let text = e.to_string();
+            let first = text.lines().next().unwrap_or("invalid arguments");
+            eprintln!(
+                "{program}: {} ({program} --help shows the usage)",
+                first.trim_start_matches("error: ")
+            );
+            std::process::exit(2)
+        }
+    }
+}

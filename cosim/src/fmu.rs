@@ -1,7 +1,7 @@
 //! Importing an FMI 2.0 or 3.0 Co-Simulation FMU as any tool does: unzip to a temporary
 //! directory, read modelDescription.xml, `dlopen` the binary of this platform
 //! (`binaries/linux64/<modelIdentifier>.so` for FMI 2.0, `binaries/x86_64-linux/…` for 3.0),
-//! resolve its functions as the function-pointer types of `fmi2::types::functions` and
+//! (libloading) and resolve its functions as the function-pointer types of `fmi2::types::functions` and
 //! `fmi3::types` (all 34 of FMI 2.0; of FMI 3.0 the 21 a Co-Simulation master calls; a
 //! missing one fails the load). Everything is freed on drop.
 
@@ -9,7 +9,7 @@ use crate::error::{Error, Result};
 use crate::md::{self, ModelDescription};
 use fmi2::types::functions::*;
 use fmi3::types::*;
-use std::ffi::{CStr, CString, c_char, c_void};
+use libloading::os::unix::Library;
 use std::path::{Path, PathBuf};
 
 /// A temporary folder, removed on drop.
@@ -61,25 +61,21 @@ fn archive(path: &Path) -> Result<zip::ZipArchive<std::fs::File>> {
     zip::ZipArchive::new(file).map_err(|e| fmu_err(path, format!("not a zip archive: {e}")))
 }
 
-/// A private scratch folder: a fresh random name, mode 0700 (`mkdtemp`), so that no other
+/// A private scratch folder: a fresh random name, mode 0700 (tempfile), so that no other
 /// user of the machine can plant files in it or redirect what is unpacked.
 pub fn private_dir(prefix: &str) -> Result<TempDir> {
-    let template = std::env::temp_dir().join(format!("{prefix}-XXXXXX"));
-    let mut bytes = template.into_os_string().into_encoded_bytes();
-    bytes.push(0);
-    // SAFETY: a writable NUL-terminated template ending in XXXXXX.
-    let p = unsafe { libc::mkdtemp(bytes.as_mut_ptr() as *mut c_char) };
-    if p.is_null() {
-        return Err(Error::Io(format!(
-            "cannot create a private folder in {}: {}",
-            std::env::temp_dir().display(),
-            std::io::Error::last_os_error()
-        )));
-    }
-    bytes.pop();
-    // SAFETY: mkdtemp wrote a path of the same length into the buffer.
-    let dir = unsafe { std::ffi::OsString::from_encoded_bytes_unchecked(bytes) };
-    Ok(TempDir(PathBuf::from(dir)))
+    use std::os::unix::fs::PermissionsExt;
+    let dir = tempfile::Builder::new()
+        .prefix(&format!("{prefix}-"))
+        .permissions(std::fs::Permissions::from_mode(0o700))
+        .tempdir()
+        .map_err(|e| {
+            Error::Io(format!(
+                "cannot create a private folder in {}: {e}",
+                std::env::temp_dir().display()
+            ))
+        })?;
+    Ok(TempDir(dir.keep()))
 }
 
 /// The model description alone, read from the archive without unpacking anything else.
@@ -260,15 +256,13 @@ macro_rules! functions {
         pub struct $table { $(pub $name: $ty),* }
         impl $table {
             /// # Safety
-            /// `lib` must be a live handle from `dlopen`.
-            unsafe fn resolve(lib: *mut c_void, path: &Path) -> Result<$table> {
+            /// Every symbol of these names in `lib` has the standard's signature.
+            unsafe fn resolve(lib: &Library, path: &Path) -> Result<$table> {
                 Ok($table { $($name: {
-                    let sym = unsafe { libc::dlsym(lib, concat!(stringify!($name), "\0").as_ptr() as *const c_char) };
-                    if sym.is_null() {
-                        return Err(fmu_err(path, concat!("the binary does not export ", stringify!($name))));
-                    }
-                    // SAFETY: the symbol has the standard's signature of its name.
-                    unsafe { std::mem::transmute::<*mut c_void, $ty>(sym) }
+                    // SAFETY: contract of the function; the pointer is copied out and used
+                    // only while the library stays loaded (it lives in the `Fmu`).
+                    let sym = unsafe { lib.get::<$ty>(concat!(stringify!($name), "\0").as_bytes()) };
+                    *sym.map_err(|_| fmu_err(path, concat!("the binary does not export ", stringify!($name))))?
                 }),* })
             }
         }
@@ -342,19 +336,14 @@ pub enum Api {
     Fmi3(Functions3),
 }
 
-/// A loaded FMU: unzipped folder, model description, library handle and functions.
+/// A loaded FMU: unzipped folder, model description, the library (closed on drop, after
+/// every instance, which holds the `Fmu`) and its functions.
 pub struct Fmu {
     pub path: PathBuf,
     pub unzipped: Unzipped,
-    lib: *mut c_void,
     pub api: Api,
+    _lib: Library,
 }
-
-// SAFETY: the library handle is only used to close the library on drop; FMI functions of
-// an FMU with canBeInstantiatedOnlyOncePerProcess=false may be called from any thread for
-// distinct instances.
-unsafe impl Send for Fmu {}
-unsafe impl Sync for Fmu {}
 
 impl Fmu {
     pub fn load(path: &Path) -> Result<Fmu> {
@@ -375,44 +364,21 @@ impl Fmu {
                 format!("no binary {folder}/{id}.so for this platform"),
             ));
         }
-        let c = CString::new(so.to_string_lossy().into_owned())
-            .map_err(|_| fmu_err(path, "bad binary path"))?;
-        // SAFETY: dlopen with a valid C string.
-        let lib = unsafe { libc::dlopen(c.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
-        if lib.is_null() {
-            // SAFETY: dlerror returns a C string or null.
-            let why = unsafe { libc::dlerror() };
-            let why = if why.is_null() {
-                "unknown".into()
-            } else {
-                unsafe { CStr::from_ptr(why) }
-                    .to_string_lossy()
-                    .into_owned()
-            };
-            return Err(fmu_err(
-                path,
-                format!("cannot load {}: {why}", so.display()),
-            ));
-        }
-        // SAFETY: lib is a live handle.
-        let resolved = if unzipped.md.fmi_version == "3.0" {
-            unsafe { Functions3::resolve(lib, path) }.map(Api::Fmi3)
+        // RTLD_LOCAL: two FMUs exporting the same names do not see each other's.
+        // SAFETY: loading a library runs its initialisers: the FMU's, as any importer does.
+        let lib = unsafe { Library::open(Some(&so), libc::RTLD_NOW | libc::RTLD_LOCAL) }
+            .map_err(|e| fmu_err(path, format!("cannot load {}: {e}", so.display())))?;
+        // SAFETY: the FMU's functions have the standard's signatures of their names.
+        let api = if unzipped.md.fmi_version == "3.0" {
+            unsafe { Functions3::resolve(&lib, path) }.map(Api::Fmi3)
         } else {
-            unsafe { Functions2::resolve(lib, path) }.map(Api::Fmi2)
-        };
-        let api = match resolved {
-            Ok(f) => f,
-            Err(e) => {
-                // SAFETY: lib is a live handle, closed once.
-                unsafe { libc::dlclose(lib) };
-                return Err(e);
-            }
-        };
+            unsafe { Functions2::resolve(&lib, path) }.map(Api::Fmi2)
+        }?;
         Ok(Fmu {
             path: path.to_path_buf(),
             unzipped,
-            lib,
             api,
+            _lib: lib,
         })
     }
 
@@ -461,11 +427,4 @@ pub fn percent_encode(bytes: &[u8], keep: &[u8]) -> String {
         }
     }
     out
-}
-
-impl Drop for Fmu {
-    fn drop(&mut self) {
-        // SAFETY: all instances borrow the Fmu and are dropped first; the handle is live.
-        unsafe { libc::dlclose(self.lib) };
-    }
 }

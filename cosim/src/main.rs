@@ -1,6 +1,7 @@
 //! `cosim info FMU`, `cosim simulate SCENARIO --output-dir DIR`, `cosim convergence …` and
 //! `cosim ssp …`: the master, which knows no model (the paper's report is `paper`'s).
 
+use clap::{Parser, Subcommand};
 use cosim::error::Error;
 use cosim::master::System;
 use cosim::scenario::Scenario;
@@ -103,27 +104,23 @@ fn info(path: &Path) -> Result<(), Error> {
 }
 
 /// `cosim simulate SCENARIO --output-dir DIR [--stop-time T] [--set inst.par=value]…`.
-fn simulate(scenario: &Path, out: &Path, options: &[String]) -> Result<(), Error> {
+fn simulate(
+    scenario: &Path,
+    out: &Path,
+    stop_time: Option<f64>,
+    set: &[String],
+) -> Result<(), Error> {
     catch_stop_signals();
     let mut s = Scenario::load(scenario)?;
     let usage = |m: String| Error::Scenario {
         path: scenario.display().to_string(),
         message: m,
     };
-    let mut rest = options.iter();
-    while let Some(option) = rest.next() {
-        let value = rest
-            .next()
-            .ok_or_else(|| usage(format!("{option} needs a value")))?;
-        match option.as_str() {
-            "--stop-time" => {
-                s.simulation.stop_time = value
-                    .parse()
-                    .map_err(|_| usage(format!("--stop-time '{value}' is not a number")))?;
-            }
-            "--set" => s.set_parameter(value).map_err(usage)?,
-            _ => return Err(usage(format!("unknown option '{option}'"))),
-        }
+    if let Some(t) = stop_time {
+        s.simulation.stop_time = t;
+    }
+    for value in set {
+        s.set_parameter(value).map_err(usage)?;
     }
     let mut sys = System::build(s, scenario)?;
     // The run writes every file (recordings, phases.csv, run.csv) before anything is shown.
@@ -194,28 +191,66 @@ fn ssp(scenario: &Path, out: &Path) -> Result<(), Error> {
 }
 
 /// Writes `md` as `dir/report.md` and names what was written.
+#[derive(Parser)]
+#[command(
+    name = "cosim",
+    version,
+    about = "Co-simulation master for FMI 2.0 and 3.0 Co-Simulation FMUs",
+    after_help = "The paper's report, figures, envelope and spectral lines: `paper --help`."
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// The model description of an FMU (nothing is unpacked or loaded).
+    Info { fmu: PathBuf },
+    /// Runs a scenario and writes its recordings, phases.csv, run.csv and parameters.csv.
+    Simulate {
+        scenario: PathBuf,
+        #[arg(long)]
+        output_dir: PathBuf,
+        /// Ends the run earlier (or later) than the scenario's stop_time, s.
+        #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
+        stop_time: Option<f64>,
+        /// A parameter override, INSTANCE.PARAMETER=VALUE (repeatable).
+        #[arg(long, value_name = "INSTANCE.PARAMETER=VALUE")]
+        set: Vec<String>,
+    },
+    /// Runs a scenario at h, h/2 and h/4 and reports the final value of one variable.
+    Convergence {
+        scenario: PathBuf,
+        #[arg(long)]
+        output_dir: PathBuf,
+        /// INSTANCE.VARIABLE.
+        #[arg(long)]
+        variable: String,
+    },
+    /// Writes the scenario's coupled system as an SSP file with the FMUs inside.
+    Ssp { scenario: PathBuf, out: PathBuf },
+}
+
 fn main() -> ExitCode {
     // A file-size limit (RLIMIT_FSIZE) is then a write error naming the file, not a kill.
     // SAFETY: ignoring a signal.
     unsafe { libc::signal(libc::SIGXFSZ, libc::SIG_IGN) };
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let result = match args.first().map(String::as_str) {
-        Some("info") if args.len() == 2 => info(Path::new(&args[1])),
-        Some("simulate") if args.len() >= 4 && args[2] == "--output-dir" => {
-            simulate(Path::new(&args[1]), &PathBuf::from(&args[3]), &args[4..])
-        }
-        Some("ssp") if args.len() == 3 => ssp(Path::new(&args[1]), Path::new(&args[2])),
-        Some("convergence")
-            if args.len() == 6 && args[2] == "--output-dir" && args[4] == "--variable" =>
-        {
-            convergence(Path::new(&args[1]), &PathBuf::from(&args[3]), &args[5])
-        }
-        _ => {
-            eprintln!(
-                "usage: cosim info FMU\n       cosim simulate SCENARIO --output-dir DIR [--stop-time SECONDS] [--set INSTANCE.PARAMETER=VALUE]...\n       cosim convergence SCENARIO --output-dir DIR --variable INSTANCE.VARIABLE\n       cosim ssp SCENARIO OUT.ssp\n(the paper's report, figures, envelope and spectral lines: `paper --help`)"
-            );
-            return ExitCode::from(2);
-        }
+    let cli: Cli = cosim::cli::parse("cosim");
+    let result = match &cli.command {
+        Command::Info { fmu } => info(fmu),
+        Command::Simulate {
+            scenario,
+            output_dir,
+            stop_time,
+            set,
+        } => simulate(scenario, output_dir, *stop_time, set),
+        Command::Convergence {
+            scenario,
+            output_dir,
+            variable,
+        } => convergence(scenario, output_dir, variable),
+        Command::Ssp { scenario, out } => ssp(scenario, out),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

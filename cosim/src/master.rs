@@ -828,8 +828,7 @@ struct Progress {
 
 impl Progress {
     fn new() -> Progress {
-        // SAFETY: isatty on a file descriptor number has no preconditions.
-        let tty = unsafe { libc::isatty(2) } == 1;
+        let tty = std::io::IsTerminal::is_terminal(&std::io::stderr());
         Progress {
             tty,
             last: std::time::Instant::now(),

@@ -305,9 +305,12 @@ fn simulate_takes_stop_time_and_parameter_overrides_from_the_command_line() {
             &["--stop-time", "-1"][..],
             "simulation.stop_time = -1 must be > 0",
         ),
-        (&["--stop-time"][..], "--stop-time needs a value"),
-        (&["--stop-time", "x"][..], "--stop-time 'x' is not a number"),
-        (&["--bogus", "1"][..], "unknown option '--bogus'"),
+        (&["--stop-time"][..], "a value is required for '--stop-time"),
+        (
+            &["--stop-time", "x"][..],
+            "invalid value 'x' for '--stop-time",
+        ),
+        (&["--bogus", "1"][..], "unexpected argument '--bogus'"),
     ] {
         let out = sim(extra);
         let stderr = String::from_utf8_lossy(&out.stderr);

@@ -163,7 +163,7 @@ fn envelope(fmu: &Path, out: &Path, speeds: usize, set: &[String]) -> Result<(),
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli: Cli = cosim::cli::parse("paper");
     let result = match &cli.command {
         Command::Report { dir } => report(dir),
         Command::HighSpeedReport { dir } => high_speed_report(dir),

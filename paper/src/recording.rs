@@ -16,39 +16,26 @@ pub struct Table {
 impl Table {
     /// Reads a CSV of numbers under a header of names; every row holds one value per name.
     pub fn read(path: &Path) -> Result<Table> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| Error::Io(format!("cannot read {}: {e}", path.display())))?;
-        let mut lines = text.lines();
-        let names: Vec<String> = lines
-            .next()
-            .unwrap_or("")
-            .split(',')
-            .map(|s| s.trim_matches('"').to_string())
-            .collect();
-        let mut cols: Vec<Vec<f64>> = vec![Vec::new(); names.len()];
-        for (n, line) in lines.enumerate() {
-            let width = line.split(',').count();
-            if width != names.len() {
-                return Err(Error::Io(format!(
-                    "{}:{}: {width} value(s) under a header of {} columns",
-                    path.display(),
-                    n + 2,
+        let mut names = Vec::new();
+        let mut cols: Vec<Vec<f64>> = Vec::new();
+        for_each_row(path, |line, row| {
+            if line == 1 {
+                names = row.iter().map(String::from).collect();
+                cols = vec![Vec::new(); names.len()];
+                return Ok(());
+            }
+            if row.len() != names.len() {
+                return Err(format!(
+                    "{} value(s) under a header of {} columns",
+                    row.len(),
                     names.len()
-                )));
+                ));
             }
-            for (k, x) in line.split(',').enumerate() {
-                let v = x.parse().map_err(|_| {
-                    Error::Io(format!(
-                        "{}:{}: '{x}' is not a number",
-                        path.display(),
-                        n + 2
-                    ))
-                })?;
-                if let Some(c) = cols.get_mut(k) {
-                    c.push(v);
-                }
+            for (c, x) in cols.iter_mut().zip(row) {
+                c.push(x.parse().map_err(|_| format!("'{x}' is not a number"))?);
             }
-        }
+            Ok(())
+        })?;
         Ok(Table {
             columns: names.into_iter().zip(cols).collect(),
             path: path.display().to_string(),
@@ -79,26 +66,43 @@ impl Table {
     }
 }
 
+/// Calls `f` with the line number (the header is line 1) and the fields of each row of the
+/// CSV file at `path` (the csv crate: quoted fields unquoted); an error of `f` names the file
+/// and the line.
+fn for_each_row(
+    path: &Path,
+    mut f: impl FnMut(u64, &csv::StringRecord) -> std::result::Result<(), String>,
+) -> Result<()> {
+    let mut r = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .flexible(true)
+        .from_path(path)
+        .map_err(|e| Error::Io(format!("cannot read {}: {e}", path.display())))?;
+    for row in r.records() {
+        let row = row.map_err(|e| Error::Io(format!("{}: {e}", path.display())))?;
+        let line = row.position().map_or(0, |p| p.line());
+        f(line, &row).map_err(|m| Error::Io(format!("{}:{line}: {m}", path.display())))?;
+    }
+    Ok(())
+}
+
 /// The phases a run entered, from `phases.csv`: name and start time, in order.
 pub fn phases(dir: &Path) -> Result<Vec<(String, f64)>> {
-    let path = dir.join("phases.csv");
-    let text = std::fs::read_to_string(&path)
-        .map_err(|e| Error::Io(format!("cannot read {}: {e}", path.display())))?;
-    text.lines()
-        .enumerate()
-        .skip(1)
-        .map(|(n, l)| {
-            let (name, start) = l.rsplit_once(',').unwrap_or((l, ""));
-            let start = start.parse().map_err(|_| {
-                Error::Io(format!(
-                    "{}:{}: '{start}' is not a start time",
-                    path.display(),
-                    n + 1
-                ))
-            })?;
-            Ok((name.trim_matches('"').to_string(), start))
-        })
-        .collect()
+    let mut out = Vec::new();
+    for_each_row(&dir.join("phases.csv"), |line, row| {
+        match (line, row.get(0), row.get(1)) {
+            (1, ..) => Ok(()),
+            (_, Some(name), Some(start)) => {
+                let t = start
+                    .parse()
+                    .map_err(|_| format!("'{start}' is not a start time"))?;
+                out.push((name.to_string(), t));
+                Ok(())
+            }
+            _ => Err("expected a phase and its start".into()),
+        }
+    })?;
+    Ok(out)
 }
 
 /// The start times of a run of four phases (the high-speed run), from `phases.csv`.
@@ -115,31 +119,17 @@ pub fn phase_starts(dir: &Path) -> Result<Vec<f64>> {
 
 /// The instances' parameter values of a run, from `parameters.csv`, by `instance.variable`.
 pub fn parameters(dir: &Path) -> Result<BTreeMap<String, f64>> {
-    let path = dir.join("parameters.csv");
-    let text = std::fs::read_to_string(&path)
-        .map_err(|e| Error::Io(format!("cannot read {}: {e}", path.display())))?;
-    text.lines()
-        .enumerate()
-        .skip(1)
-        .map(|(n, l)| {
-            let fields: Vec<&str> = l.split(',').map(|f| f.trim_matches('"')).collect();
-            match fields[..] {
-                [inst, var, x] => x
-                    .parse()
-                    .map(|x| (format!("{inst}.{var}"), x))
-                    .map_err(|_| {
-                        Error::Io(format!(
-                            "{}:{}: '{x}' is not a number",
-                            path.display(),
-                            n + 1
-                        ))
-                    }),
-                _ => Err(Error::Io(format!(
-                    "{}:{}: expected instance, variable, value",
-                    path.display(),
-                    n + 1
-                ))),
+    let mut out = BTreeMap::new();
+    for_each_row(&dir.join("parameters.csv"), |line, row| {
+        match (line, row.get(0), row.get(1), row.get(2)) {
+            (1, ..) => Ok(()),
+            (_, Some(inst), Some(var), Some(x)) => {
+                let x = x.parse().map_err(|_| format!("'{x}' is not a number"))?;
+                out.insert(format!("{inst}.{var}"), x);
+                Ok(())
             }
-        })
-        .collect()
+            _ => Err("expected instance, variable, value".into()),
+        }
+    })?;
+    Ok(out)
 }
