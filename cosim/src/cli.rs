@@ -20,7 +20,7 @@ pub fn emit(text: std::fmt::Arguments) -> Result<(), Error> {
             STDOUT_GONE.store(true, Ordering::Relaxed);
             Ok(())
         }
-        r => r.map_err(|e| Error::Io(format!("cannot write to standard output: {e}"))),
+        r => r.map_err(Error::Stdout),
     }
 }
 

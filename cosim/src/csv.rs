@@ -44,15 +44,13 @@ impl CsvWriter {
     /// [`CsvWriter::create`] of a file written under the temporary name `path` and renamed
     /// `name` when complete; errors name `name`.
     pub fn create_as(path: &Path, name: &Path, columns: &[String]) -> Result<CsvWriter> {
+        let mut file = File::create(path).map_err(Error::file("create", name))?;
         let name = name.display().to_string();
-        let mut file =
-            File::create(path).map_err(|e| Error::Io(format!("cannot create {name}: {e}")))?;
         let header: Vec<String> = columns.iter().map(|c| format!("\"{c}\"")).collect();
         let mut text = format!("{}\n", header.join(",")).into_bytes();
         // The length of the file's whole lines.
         let mut whole = 0;
-        append(&mut file, &text, &mut whole)
-            .map_err(|e| Error::Io(format!("cannot write {name}: {e}")))?;
+        append(&mut file, &text, &mut whole).map_err(Error::file("write", &name))?;
         let width = columns.len();
         let (tx, rx) = sync_channel::<Vec<f64>>(QUEUED_BATCHES);
         let due = Arc::new(AtomicBool::new(false));
@@ -83,7 +81,10 @@ impl CsvWriter {
                     append(&mut file, &text, &mut whole)?;
                 }
             })
-            .map_err(|e| Error::Io(format!("cannot start the CSV writer: {e}")))?;
+            .map_err(|source| Error::Thread {
+                what: "CSV writer",
+                source,
+            })?;
         Ok(CsvWriter {
             tx: Some(tx),
             batch: Vec::with_capacity(width * ROWS_PER_BATCH),
@@ -127,8 +128,8 @@ impl CsvWriter {
         }
         self.tx = None;
         match self.thread.take().map(|t| t.join()) {
-            Some(Ok(Err(e))) => Err(Error::Io(format!("cannot write {}: {e}", self.name))),
-            Some(Err(_)) => Err(Error::Io(format!("the writer of {} failed", self.name))),
+            Some(Ok(Err(e))) => Err(Error::file("write", &self.name)(e)),
+            Some(Err(_)) => Err(Error::ThreadFailed(format!("CSV writer of {}", self.name))),
             _ => Ok(()),
         }
     }

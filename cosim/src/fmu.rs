@@ -69,12 +69,10 @@ pub fn private_dir(prefix: &str) -> Result<TempDir> {
         .prefix(&format!("{prefix}-"))
         .permissions(std::fs::Permissions::from_mode(0o700))
         .tempdir()
-        .map_err(|e| {
-            Error::Io(format!(
-                "cannot create a private folder in {}: {e}",
-                std::env::temp_dir().display()
-            ))
-        })?;
+        .map_err(Error::file(
+            "create a private folder in",
+            std::env::temp_dir(),
+        ))?;
     Ok(TempDir(dir.keep()))
 }
 

@@ -174,10 +174,14 @@ impl Instance {
             ..LogState::default()
         }));
         let env = &*log as *const Log as *mut c_void;
-        let cname = CString::new(name)
-            .map_err(|_| Error::Io(format!("instance name '{name}' contains NUL")))?;
-        let token = CString::new(fmu.md().guid.clone())
-            .map_err(|_| Error::Io("GUID or instantiation token contains NUL".into()))?;
+        let cname = CString::new(name).map_err(|_| Error::Nul {
+            what: "instance name",
+            value: name.to_string(),
+        })?;
+        let token = CString::new(fmu.md().guid.clone()).map_err(|_| Error::Nul {
+            what: "GUID or instantiation token",
+            value: fmu.md().guid.clone(),
+        })?;
         // Warnings and errors reach the log (the tail and the log file) where the FMU
         // declares categories for them: instantiated with logging off, then those categories
         // switched on by name, nothing else.
@@ -197,8 +201,10 @@ impl Instance {
                     componentEnvironment: env,
                     ..fmi2CallbackFunctions::NONE
                 });
-                let res = CString::new(fmu.resource_uri())
-                    .map_err(|_| Error::Io("resource path contains NUL".into()))?;
+                let res = CString::new(fmu.resource_uri()).map_err(|_| Error::Nul {
+                    what: "resource location",
+                    value: fmu.resource_uri(),
+                })?;
                 // SAFETY: valid C strings and callbacks that outlive the instance.
                 let c = unsafe {
                     (f.fmi2Instantiate)(
@@ -223,7 +229,10 @@ impl Instance {
                     .resource_path()
                     .map(CString::new)
                     .transpose()
-                    .map_err(|_| Error::Io("resource path contains NUL".into()))?;
+                    .map_err(|_| Error::Nul {
+                        what: "resource location",
+                        value: fmu.resource_uri(),
+                    })?;
                 let res_ptr = res.as_ref().map_or(std::ptr::null(), |r| r.as_ptr());
                 // SAFETY: valid C strings and a logger whose environment outlives the
                 // instance; no intermediate variables, no Event Mode, no early return.

@@ -159,13 +159,16 @@ fn convergence(scenario: &Path, out: &Path, variable: &str) -> Result<(), Error>
         let mut sys = System::build(s, scenario)?;
         sys.run(&scenario.display().to_string(), &dir, &STOP)?;
         let text = std::fs::read_to_string(dir.join("convergence.csv"))
-            .map_err(|e| Error::Io(e.to_string()))?;
+            .map_err(Error::file("read", dir.join("convergence.csv")))?;
         let last = text
             .lines()
             .last()
             .and_then(|l| l.split(',').nth(1))
             .and_then(|x| x.parse::<f64>().ok());
-        let x = last.ok_or_else(|| Error::Io("empty convergence recording".into()))?;
+        let x = last.ok_or_else(|| Error::Data {
+            path: dir.join("convergence.csv").display().to_string(),
+            message: "no rows".into(),
+        })?;
         out!("h = {h:.3e} s: {variable} = {x:.12e}\n");
         finals.push(x);
     }

@@ -606,7 +606,7 @@ impl System {
                     break;
                 }
                 if stop.load(Ordering::Relaxed) {
-                    return Err(Error::Io(format!("interrupted at t = {t:.4} s")));
+                    return Err(Error::Interrupted { t });
                 }
                 let timed = self.step(t, h, time)?;
                 step += 1;
@@ -696,7 +696,7 @@ impl System {
             .shared
             .error
             .lock()
-            .map_err(|_| Error::Io("helper thread failed".into()))?
+            .map_err(|_| Error::ThreadFailed("Jacobi helper".into()))?
             .take()
         {
             return Err(e);
@@ -1020,7 +1020,10 @@ impl Helper {
                     s.done.store(g, Ordering::Release);
                 }
             })
-            .map_err(|e| Error::Io(format!("cannot start the Jacobi thread: {e}")))?;
+            .map_err(|source| Error::Thread {
+                what: "Jacobi",
+                source,
+            })?;
         Ok(Helper {
             shared,
             mine,

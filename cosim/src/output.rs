@@ -37,9 +37,7 @@ pub struct OutputDir {
 impl OutputDir {
     /// Creates `dir` if need be and locks it, or fails naming it if another run holds it.
     pub fn lock(dir: &Path) -> Result<OutputDir> {
-        let io = |what: &str, e: std::io::Error| {
-            Error::Io(format!("cannot {what} {}: {e}", dir.display()))
-        };
+        let io = |what: &'static str, e: std::io::Error| Error::file(what, dir)(e);
         std::fs::create_dir_all(dir).map_err(|e| io("create", e))?;
         let path = dir.join(LOCK);
         for _ in 0..LOCK_ATTEMPTS {
@@ -54,10 +52,10 @@ impl OutputDir {
             if unsafe { libc::flock(lock.as_raw_fd(), libc::LOCK_EX | libc::LOCK_NB) } != 0 {
                 let e = std::io::Error::last_os_error();
                 if e.kind() == std::io::ErrorKind::WouldBlock {
-                    return Err(Error::Io(format!(
-                        "{} is in use by another cosim run (it holds {LOCK})",
-                        dir.display()
-                    )));
+                    return Err(Error::Busy {
+                        dir: dir.to_path_buf(),
+                        lock: LOCK,
+                    });
                 }
                 return Err(io("lock", e));
             }
@@ -72,10 +70,10 @@ impl OutputDir {
                 }
             }
         }
-        Err(Error::Io(format!(
-            "cannot lock {}: {LOCK} keeps being replaced",
-            dir.display()
-        )))
+        Err(io(
+            "lock",
+            std::io::Error::other(format!("{LOCK} keeps being replaced")),
+        ))
     }
 
     /// Where `name` goes when complete.
@@ -91,8 +89,7 @@ impl OutputDir {
     /// Renames the complete file `name` into place (replacing an earlier run's).
     pub fn commit(&self, name: &str) -> Result<PathBuf> {
         let path = self.path(name);
-        std::fs::rename(self.partial(name), &path)
-            .map_err(|e| Error::Io(format!("cannot write {}: {e}", path.display())))?;
+        std::fs::rename(self.partial(name), &path).map_err(Error::file("write", &path))?;
         Ok(path)
     }
 
@@ -104,8 +101,7 @@ impl OutputDir {
     /// Writes `name` whole: to its temporary name, then renamed into place.
     pub fn write(&self, name: &str, text: &str) -> Result<PathBuf> {
         let partial = self.partial(name);
-        std::fs::write(&partial, text)
-            .map_err(|e| Error::Io(format!("cannot write {}: {e}", partial.display())))?;
+        std::fs::write(&partial, text).map_err(Error::file("write", &partial))?;
         self.commit(name)
     }
 }

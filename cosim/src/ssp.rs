@@ -26,7 +26,7 @@ use std::io::Write;
 use std::path::Path;
 
 fn io(e: impl std::fmt::Display) -> Error {
-    Error::Io(format!("ssp: {e}"))
+    Error::Ssp(e.to_string())
 }
 
 /// The namespace of this master's own annotation.

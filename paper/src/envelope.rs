@@ -6,7 +6,7 @@
 //! and `envelope.png` (torque, power, current and flux over speed with the FMU's own
 //! `T_limit`).
 
-use cosim::error::{Error, Result};
+use crate::error::{Error, Result};
 use cosim::fmu::Fmu;
 use cosim::instance::Instance;
 use cosim::md::Kind;
@@ -57,7 +57,7 @@ fn vr(fmu: &Fmu, name: &str) -> Result<u32> {
         .variable(name)
         .map(|v| v.value_reference)
         .ok_or_else(|| {
-            Error::Io(format!(
+            Error::Usage(format!(
                 "{}: no variable '{name}' (paper envelope needs a TractionMotor FMU)",
                 fmu.md().model_name
             ))
@@ -70,7 +70,7 @@ fn start(fmu: &Fmu, name: &str) -> Result<f64> {
     v.start
         .as_deref()
         .and_then(|s| s.parse().ok())
-        .ok_or_else(|| Error::Io(format!("parameter '{name}' has no numeric start value")))
+        .ok_or_else(|| Error::Usage(format!("parameter '{name}' has no numeric start value")))
 }
 
 /// One operating point: the columns of [`COLUMNS`].
@@ -151,15 +151,15 @@ pub fn sweep(fmu_path: &Path, overrides: &[String], speeds: usize) -> Result<Swe
     for o in overrides {
         let (name, value) = o
             .split_once('=')
-            .ok_or_else(|| Error::Io(format!("--set '{o}' is not parameter=value")))?;
+            .ok_or_else(|| Error::Usage(format!("--set '{o}' is not parameter=value")))?;
         let x: f64 = value
             .trim()
             .parse()
-            .map_err(|_| Error::Io(format!("--set {o}: '{value}' is not a number")))?;
+            .map_err(|_| Error::Usage(format!("--set {o}: '{value}' is not a number")))?;
         let r = vr(&fmu, name.trim())?;
         let v = fmu.md().variable(name.trim()).expect("checked");
         if v.kind != Kind::Real || v.causality != "parameter" {
-            return Err(Error::Io(format!(
+            return Err(Error::Usage(format!(
                 "--set {o}: '{name}' is not a real parameter"
             )));
         }
@@ -175,7 +175,7 @@ pub fn sweep(fmu_path: &Path, overrides: &[String], speeds: usize) -> Result<Swe
     };
     let (omega_max, torque_max) = (value("omega_max")?, value("T_max")?);
     if speeds < 2 {
-        return Err(Error::Io("--speeds needs at least 2".into()));
+        return Err(Error::Usage("--speeds needs at least 2".into()));
     }
     let mut rows = Vec::with_capacity(2 * speeds);
     for k in 0..speeds {
@@ -192,8 +192,7 @@ pub fn sweep(fmu_path: &Path, overrides: &[String], speeds: usize) -> Result<Swe
 
 /// Writes `envelope.csv` and `envelope.png` into `out`.
 pub fn write(sweep: &Sweep, out: &Path) -> Result<Vec<PathBuf>> {
-    std::fs::create_dir_all(out)
-        .map_err(|e| Error::Io(format!("cannot create {}: {e}", out.display())))?;
+    std::fs::create_dir_all(out).map_err(Error::file("create", out))?;
     let csv = out.join("envelope.csv");
     let columns: Vec<String> = COLUMNS.iter().map(|c| c.to_string()).collect();
     let mut w = cosim::csv::CsvWriter::create(&csv, &columns)?;

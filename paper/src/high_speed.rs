@@ -4,9 +4,9 @@
 //! (`T_limit`, the FMU's own), stator current and flux over speed, and the energy drawn
 //! from and fed back into the DC link.
 
+use crate::error::{Error, Result};
 use crate::plots::{PHASES, Series, Xy, figure, panel, xy_panel};
 use crate::recording::{Table, phase_starts};
-use cosim::error::{Error, Result};
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
 
@@ -261,7 +261,7 @@ pub fn report(dir: &Path) -> Result<(String, Vec<PathBuf>)> {
         let _ = writeln!(md, "![{name}]({name})\n");
     }
     if t.is_empty() {
-        return Err(Error::Io("high-speed.csv has no rows".into()));
+        return Err(Error::Data("high-speed.csv has no rows".into()));
     }
     Ok((md, figs))
 }

@@ -8,6 +8,7 @@
 
 pub mod analysis;
 pub mod envelope;
+pub mod error;
 pub mod high_speed;
 pub mod plots;
 pub mod recording;

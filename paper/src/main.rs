@@ -4,8 +4,8 @@
 //! `paper lines CSV --from T F…` (spectral lines in a recording). `paper --help` for more.
 
 use clap::{Parser, Subcommand};
-use cosim::error::Error;
 use cosim::out;
+use paper::error::Error;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -56,8 +56,7 @@ fn write_report(dir: &Path, md: &str, figures: &[PathBuf]) -> Result<(), Error> 
         out!("wrote {}\n", p.display());
     }
     let path = dir.join("report.md");
-    std::fs::write(&path, md)
-        .map_err(|e| Error::Io(format!("cannot write {}: {e}", path.display())))?;
+    std::fs::write(&path, md).map_err(Error::file("write", &path))?;
     out!("{md}");
     out!("wrote {}\n", path.display());
     Ok(())
@@ -65,8 +64,8 @@ fn write_report(dir: &Path, md: &str, figures: &[PathBuf]) -> Result<(), Error> 
 
 fn report(dir: &Path) -> Result<(), Error> {
     let figures = paper::plots::paper_cycle(dir)?;
-    let expected = paper::report::Expected::parse(paper::report::EXPECTED)
-        .map_err(|e| Error::Io(format!("paper/expected.toml: {e}")))?;
+    let expected =
+        paper::report::Expected::parse(paper::report::EXPECTED).map_err(Error::Expected)?;
     let md = paper::report::paper_cycle(dir, &expected, &figures)?;
     write_report(dir, &md, &figures)
 }
@@ -87,7 +86,7 @@ fn lines(csv: &Path, from: f64, freqs: &[f64]) -> Result<(), Error> {
     let t = table.col("time")?;
     let range = paper::analysis::window(t, from, f64::INFINITY);
     if range.len() < 4 || t.len() < 2 {
-        return Err(Error::Io(format!(
+        return Err(Error::Data(format!(
             "{}: too few samples after t = {from} s",
             csv.display()
         )));
@@ -98,7 +97,7 @@ fn lines(csv: &Path, from: f64, freqs: &[f64]) -> Result<(), Error> {
         .iter()
         .find(|&&f| !(f >= LINE_TOL && f + LINE_TOL <= nyquist))
     {
-        return Err(Error::Io(format!(
+        return Err(Error::Usage(format!(
             "frequency {f} Hz is outside {LINE_TOL} … {} Hz (the recording's Nyquist frequency less the ±{LINE_TOL} Hz window)",
             nyquist - LINE_TOL
         )));
@@ -110,7 +109,7 @@ fn lines(csv: &Path, from: f64, freqs: &[f64]) -> Result<(), Error> {
             .iter()
             .map(|&f| paper::analysis::line(&x[range.clone()], dt, f, LINE_TOL))
             .collect::<Result<Vec<_>, String>>()
-            .map_err(|m| Error::Io(format!("{}: {m}", csv.display())))?;
+            .map_err(|m| Error::Data(format!("{}: {m}", csv.display())))?;
         rows.push((name, cells));
     }
     out!("amplitude (in the column's unit) and ratio to the noise around, at each frequency\n");

@@ -3,8 +3,8 @@
 //! system fonts. Long signals are drawn as min/max envelopes per pixel column.
 
 use crate::analysis::{rms, window};
+use crate::error::{Error, Result};
 use crate::recording::Table;
-use cosim::error::{Error, Result};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use rustfft::FftPlanner;
@@ -31,7 +31,7 @@ fn font() {
 }
 
 fn perr<E: std::fmt::Display>(e: E) -> Error {
-    Error::Io(format!("plot: {e}"))
+    Error::Plot(e.to_string())
 }
 
 /// A time series and its label for one panel.
@@ -425,7 +425,7 @@ pub fn paper_cycle(dir: &Path) -> Result<Vec<PathBuf>> {
             let f_s = cyc.col("motor1.f_s")?;
             let n = (0.4 / dt) as usize;
             if !(2..=tc.len()).contains(&n) {
-                return Err(Error::Io(format!(
+                return Err(Error::Data(format!(
                     "{}: {} rows every {dt} s hold no 0.4 s STFT window of at least 2 samples",
                     dir.join("currents.csv").display(),
                     tc.len()

@@ -2,7 +2,7 @@
 //! (`cycle.csv`, `currents.csv`, any recording), the phases entered (`phases.csv`) and the
 //! instances' parameters (`parameters.csv`).
 
-use cosim::error::{Error, Result};
+use crate::error::{Error, Result};
 use std::collections::BTreeMap;
 use std::path::Path;
 
@@ -46,11 +46,11 @@ impl Table {
     pub fn step(&self) -> Result<f64> {
         match self.col("time")? {
             [t0, t1, ..] if t1 > t0 => Ok(t1 - t0),
-            [t0, t1, ..] => Err(Error::Io(format!(
+            [t0, t1, ..] => Err(Error::Data(format!(
                 "{}: time does not increase ({t0} s, then {t1} s)",
                 self.path
             ))),
-            short => Err(Error::Io(format!(
+            short => Err(Error::Data(format!(
                 "{}: {} row(s), a sampled signal needs at least 2",
                 self.path,
                 short.len()
@@ -62,7 +62,7 @@ impl Table {
         self.columns
             .get(name)
             .map(Vec::as_slice)
-            .ok_or_else(|| Error::Io(format!("{}: no column '{name}'", self.path)))
+            .ok_or_else(|| Error::Data(format!("{}: no column '{name}'", self.path)))
     }
 }
 
@@ -77,11 +77,11 @@ fn for_each_row(
         .has_headers(false)
         .flexible(true)
         .from_path(path)
-        .map_err(|e| Error::Io(format!("cannot read {}: {e}", path.display())))?;
+        .map_err(|e| Error::Data(format!("cannot read {}: {e}", path.display())))?;
     for row in r.records() {
-        let row = row.map_err(|e| Error::Io(format!("{}: {e}", path.display())))?;
+        let row = row.map_err(|e| Error::Data(format!("{}: {e}", path.display())))?;
         let line = row.position().map_or(0, |p| p.line());
-        f(line, &row).map_err(|m| Error::Io(format!("{}:{line}: {m}", path.display())))?;
+        f(line, &row).map_err(|m| Error::Data(format!("{}:{line}: {m}", path.display())))?;
     }
     Ok(())
 }
@@ -109,7 +109,7 @@ pub fn phases(dir: &Path) -> Result<Vec<(String, f64)>> {
 pub fn phase_starts(dir: &Path) -> Result<Vec<f64>> {
     let starts: Vec<f64> = phases(dir)?.into_iter().map(|(_, t)| t).collect();
     if starts.len() != 4 {
-        return Err(Error::Io(format!(
+        return Err(Error::Data(format!(
             "expected the four phases of the scenario in phases.csv, found {} (the run ended before its last phase?)",
             starts.len()
         )));

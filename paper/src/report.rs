@@ -6,8 +6,8 @@
 //! cycle is assumed.
 
 use crate::analysis::{crossing, dominant_frequency, mean, peak, peak_ratio, rms, window};
+use crate::error::{Error, Result};
 use crate::recording::{Table, parameters, phases};
-use cosim::error::{Error, Result};
 use serde::Deserialize;
 use std::collections::BTreeMap;
 use std::f64::consts::PI;
@@ -178,7 +178,7 @@ impl Run {
                 return Ok((t.col("time")?, x));
             }
         }
-        Err(Error::Io(format!(
+        Err(Error::Data(format!(
             "no recording has the signal '{signal}' (cycle.csv, currents.csv)"
         )))
     }
@@ -220,7 +220,9 @@ impl Run {
                 return t.step();
             }
         }
-        Err(Error::Io(format!("no recording has the signal '{signal}'")))
+        Err(Error::Data(format!(
+            "no recording has the signal '{signal}'"
+        )))
     }
 
     fn measure(&self, m: &Measure, (a, b): (f64, f64), phase_start: f64) -> Result<f64> {
@@ -269,17 +271,16 @@ impl Run {
                 let dt = self.step(signal)?;
                 let f = match (teeth, rotation_of, order, lo, hi) {
                     (Some(teeth), Some(rot), None, None, None) => {
-                        let z = self
-                            .parameters
-                            .get(teeth)
-                            .ok_or_else(|| Error::Io(format!("parameters.csv has no '{teeth}'")))?;
+                        let z = self.parameters.get(teeth).ok_or_else(|| {
+                            Error::Data(format!("parameters.csv has no '{teeth}'"))
+                        })?;
                         z * mean(self.samples(rot, a, b)?.1) / (2.0 * PI)
                     }
                     (None, None, Some(n), Some(lo), Some(hi)) => {
                         n * dominant_frequency(x, dt, *lo, *hi, 0.05)
                     }
                     _ => {
-                        return Err(Error::Io(format!(
+                        return Err(Error::Expected(format!(
                             "a line of '{signal}' needs teeth and rotation_of, or order, lo and hi"
                         )));
                     }
@@ -337,7 +338,7 @@ pub fn paper_cycle(dir: &Path, expected: &Expected, figures: &[PathBuf]) -> Resu
                 let start = span.0 - q.window.after;
                 Some(
                     run.measure(&q.measure, span, start)
-                        .map_err(|e| Error::Io(format!("'{}': {e}", q.name)))?,
+                        .map_err(|e| Error::Data(format!("'{}': {e}", q.name)))?,
                 )
             }
             None => None,
