@@ -22,16 +22,37 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use zip::write::SimpleFileOptions;
 
+/// Packs an FMI 2.0 or 3.0 `.fmu` archive.
+#[derive(clap::Parser)]
+#[command(name = "fmu-pack", version)]
 struct Args {
+    /// The checked-in modelDescription.xml.
+    #[arg(long)]
     model_description: PathBuf,
+    /// The documentation page, packed as documentation/index.html.
+    #[arg(long)]
     documentation: PathBuf,
-    /// (platform folder, library path)
+    /// A platform's library, PLATFORM=PATH (repeatable; the platform folders of the model
+    /// description's FMI version).
+    #[arg(long = "binary", value_name = "PLATFORM=PATH", value_parser = binary, required = true)]
     binaries: Vec<(String, PathBuf)>,
+    /// The model identifier (the library's name inside the archive).
+    #[arg(long)]
     identifier: String,
+    /// The icon (model.png for FMI 2.0, terminalsAndIcons/icon.png for FMI 3.0).
+    #[arg(long)]
     icon: Option<PathBuf>,
+    /// A folder packed as documentation/licenses/.
+    #[arg(long)]
     licenses: Option<PathBuf>,
+    /// generationDateAndTime for the packed modelDescription.xml, YYYY-MM-DDThh:mm:ssZ.
+    #[arg(long, value_parser = date_time)]
     generation_date: Option<String>,
+    /// A file packed into resources/ (repeatable).
+    #[arg(long = "resource")]
     resources: Vec<PathBuf>,
+    /// The archive to write.
+    #[arg(long)]
     output: PathBuf,
 }
 
@@ -95,43 +116,6 @@ fn date_time(s: &str) -> Result<String, String> {
             "--generation-date {s}: expected a date and time YYYY-MM-DDThh:mm:ssZ (UTC)"
         ))
     }
-}
-
-fn parse(mut it: impl Iterator<Item = String>) -> Result<Args, String> {
-    let (mut md, mut doc, mut id, mut out) = (None, None, None, None);
-    let (mut icon, mut licenses, mut date) = (None, None, None);
-    let (mut binaries, mut resources) = (Vec::new(), Vec::new());
-    while let Some(flag) = it.next() {
-        let mut value = || it.next().ok_or_else(|| format!("{flag} needs a value"));
-        match flag.as_str() {
-            "--model-description" => md = Some(PathBuf::from(value()?)),
-            "--documentation" => doc = Some(PathBuf::from(value()?)),
-            "--binary" => binaries.push(binary(&value()?)?),
-            "--identifier" => id = Some(value()?),
-            "--icon" => icon = Some(PathBuf::from(value()?)),
-            "--licenses" => licenses = Some(PathBuf::from(value()?)),
-            "--generation-date" => date = Some(date_time(&value()?)?),
-            "--resource" => resources.push(PathBuf::from(value()?)),
-            "--output" => out = Some(PathBuf::from(value()?)),
-            other => return Err(format!("unknown argument '{other}'")),
-        }
-    }
-    let need = |x: Option<PathBuf>, n: &str| x.ok_or_else(|| format!("missing {n}"));
-    Ok(Args {
-        model_description: need(md, "--model-description")?,
-        documentation: need(doc, "--documentation")?,
-        binaries: if binaries.is_empty() {
-            return Err("missing --binary PLATFORM=PATH".into());
-        } else {
-            binaries
-        },
-        identifier: id.ok_or("missing --identifier")?,
-        icon,
-        licenses,
-        generation_date: date,
-        resources,
-        output: need(out, "--output")?,
-    })
 }
 
 fn read(p: &Path) -> Result<Vec<u8>, String> {
@@ -291,20 +275,15 @@ units and ranges of modelDescription.xml. Values the importer sets afterwards (f
 fmi3SetFloat64, ...) win over the file.\n";
 
 fn main() -> ExitCode {
-    let packed = parse(std::env::args().skip(1)).and_then(|a| match pack(&a) {
-        Ok(()) => Ok(a),
-        Err(e) => {
-            // No half-written archive is left behind.
-            let _ = fs::remove_file(a.output.with_extension("fmu.part"));
-            Err(e)
-        }
-    });
-    match packed {
-        Ok(a) => {
+    let a = <Args as clap::Parser>::parse();
+    match pack(&a) {
+        Ok(()) => {
             println!("wrote {}", a.output.display());
             ExitCode::SUCCESS
         }
         Err(e) => {
+            // No half-written archive is left behind.
+            let _ = fs::remove_file(a.output.with_extension("fmu.part"));
             eprintln!("fmu-pack: {e}");
             ExitCode::FAILURE
         }
