@@ -150,7 +150,7 @@ pub struct Snapshot<M: Model, V: Version = Plain> {
     start_time: f64,
     stop_time: Option<f64>,
     values: Values,
-    model: M,
+    model: Option<M>,
     version: PhantomData<V>,
 }
 
@@ -183,7 +183,8 @@ pub struct Instance<M: Model, V: Version = Plain> {
     start_time: f64,
     stop_time: Option<f64>,
     values: Values,
-    model: M,
+    /// The model, from the end of Initialization Mode on (none before, none after a reset).
+    model: Option<M>,
     resources: Option<PathBuf>,
     /// Value references of the real inputs, checked for finiteness before every step.
     real_inputs: Vec<usize>,
@@ -230,7 +231,7 @@ impl<M: Model, V: Version> Instance<M, V> {
             start_time: 0.0,
             stop_time: None,
             values,
-            model: M::new(),
+            model: None,
             resources,
             real_inputs: indices::<M>(crate::Causality::Input),
             real_parameters: indices::<M>(crate::Causality::Parameter),
@@ -283,8 +284,9 @@ impl<M: Model, V: Version> Instance<M, V> {
     pub fn values(&self) -> &Values {
         &self.values
     }
-    pub fn model(&self) -> &M {
-        &self.model
+    /// The model, once Initialization Mode has ended (the layer holds none before).
+    pub fn model(&self) -> Option<&M> {
+        self.model.as_ref()
     }
     pub fn time(&self) -> f64 {
         self.time
@@ -339,7 +341,7 @@ impl<M: Model, V: Version> Instance<M, V> {
                 .initialized(function)
                 .map_err(|error| CallError::Model { function, error })?,
         };
-        self.model = model;
+        self.model = Some(model);
         self.values = values;
         self.state = State::Stepping;
         Ok(())
@@ -354,11 +356,10 @@ impl<M: Model, V: Version> Instance<M, V> {
             log: &self.logger,
             resources: self.resources.as_deref(),
         };
-        let mut model = M::new();
         let mut values = self.values.clone();
         self.logger
             .call(|| format!("{function}: initialising {}", M::INFO.model_identifier));
-        model.initialize(&mut values, self.start_time, &ctx)?;
+        let model = M::initialize(&mut values, self.start_time, &ctx)?;
         Ok((model, values))
     }
 
@@ -375,7 +376,7 @@ impl<M: Model, V: Version> Instance<M, V> {
         self.start_time = 0.0;
         self.stop_time = None;
         self.values = values;
-        self.model = M::new();
+        self.model = None;
         self.preview = None;
         Ok(())
     }
@@ -442,8 +443,8 @@ impl<M: Model, V: Version> Instance<M, V> {
             &p.1
         } else {
             // Before initialisation there is no model to refresh: only start values are read.
-            if !matches!(self.state, State::Instantiated | State::InitializationMode) {
-                self.model.refresh(&mut self.values, kind, vrs);
+            if let Some(model) = self.model.as_mut() {
+                model.refresh(&mut self.values, kind, vrs);
             }
             &self.values
         };
@@ -611,7 +612,10 @@ impl<M: Model, V: Version> Instance<M, V> {
             log: &self.logger,
             resources: self.resources.as_deref(),
         };
-        match self.model.do_step(&mut self.values, self.time, h, &ctx) {
+        let Some(model) = self.model.as_mut() else {
+            return Err(invalid(function, "the model is not initialised".into()));
+        };
+        match model.do_step(&mut self.values, self.time, h, &ctx) {
             Ok(()) => {
                 self.time = current + h;
                 Ok(())
@@ -657,7 +661,10 @@ impl<M: Model, V: Version> Instance<M, V> {
         s.values.integers.iter().for_each(|&i| w.i32(i));
         w.u64(s.values.booleans.len() as u64);
         s.values.booleans.iter().for_each(|&b| w.bool(b));
-        s.model.save(&mut w);
+        w.bool(s.model.is_some());
+        if let Some(model) = &s.model {
+            model.save(&mut w);
+        }
         let sum = fnv1a(&w.bytes, 0);
         w.u64(sum);
         w.bytes
@@ -738,10 +745,18 @@ impl<M: Model, V: Version> Instance<M, V> {
         check_reals::<M>(&values, &settable)
             .and_then(|()| check_integers::<M>(&values))
             .map_err(|e| StateError::Malformed(e.to_string()))?;
-        let mut model = M::new();
-        model.load(&mut r, &values)?;
+        let model = if r.bool()? {
+            Some(M::load(&mut r, &values)?)
+        } else {
+            None
+        };
         r.finish()?;
-        if let Some(own) = model.own_time() {
+        if model.is_none() && matches!(state, State::Stepping | State::Terminated) {
+            return Err(StateError::Malformed(format!(
+                "state code {code} without a model"
+            )));
+        }
+        if let Some(own) = model.as_ref().and_then(|m| m.own_time()) {
             if (own - time).abs() > 1e-9 * time.abs().max(1.0) {
                 return Err(StateError::Malformed(format!(
                     "times: the FMU's {time} s and the model's own {own} s differ"

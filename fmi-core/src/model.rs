@@ -41,17 +41,10 @@ pub trait Model: Clone + Send + 'static {
     fn integers() -> &'static [Variable];
     fn booleans() -> &'static [Variable];
 
-    /// A new, not yet initialised model (state before Initialization Mode ends).
-    fn new() -> Self;
-
     /// Leaving Initialization Mode: check every parameter (an error names the first
-    /// invalid one), set up the state at `start_time`, and write the outputs into `values`.
-    fn initialize(
-        &mut self,
-        values: &mut Values,
-        start_time: f64,
-        ctx: &Context,
-    ) -> Result<(), ModelError>;
+    /// invalid one), build the model at `start_time`, and write the outputs into `values`.
+    /// Before this the layer holds no model at all: a model is never uninitialised.
+    fn initialize(values: &mut Values, start_time: f64, ctx: &Context) -> Result<Self, ModelError>;
 
     /// A communication step: advance from `t` to `t + h` with the inputs in `values`, then write the
     /// outputs into `values`. An `Input` error must leave the model unchanged.
@@ -77,8 +70,8 @@ pub trait Model: Clone + Send + 'static {
     /// Writes the internal state (not the variable values, which the layer writes).
     fn save(&self, w: &mut StateWriter);
 
-    /// Reads what [`Model::save`] wrote; `values` are already restored.
-    fn load(&mut self, r: &mut StateReader, values: &Values) -> Result<(), StateError>;
+    /// The model as [`Model::save`] wrote it; `values` are already restored.
+    fn load(r: &mut StateReader, values: &Values) -> Result<Self, StateError>;
 }
 
 /// All variables in ModelVariables order (reals, then integers, then booleans) with their

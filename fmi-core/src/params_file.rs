@@ -1,7 +1,12 @@
 //! Parameter sets from `resources/parameters.toml`: a flat TOML table of `name = value`
 //! lines (numbers, integers, `true`/`false`, `#` comments). At instantiation (and reset) the
-//! file's values replace the modelDescription start values; values set afterwards through
-//! values set by the importer win over the file.
+//! file's values replace the modelDescription start values; values the importer sets
+//! afterwards win over the file.
+//!
+//! The reader is our own, on purpose: the FMU binaries link no crate beyond what the
+//! physics needs (a TOML crate would bring serde and a parser into every importer's
+//! process), and the flat subset above is all a parameter file holds; anything else is
+//! refused with the line named.
 
 use crate::variables::{Causality, Kind, Values, Variable};
 use std::path::Path;

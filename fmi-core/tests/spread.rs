@@ -21,6 +21,13 @@ fmi_core::variable_table! { real: pub enum R, pub static REALS {
 #[derive(Clone)]
 struct Limiter;
 
+impl Limiter {
+    fn outputs(v: &mut Values) {
+        v[R::lim] = v[R::t_max].min(v[R::p_max] / v[R::omega].abs());
+        v[R::doubled] = 2.0 * v[R::gain];
+    }
+}
+
 impl Model for Limiter {
     const INFO: fmi_core::ModelInfo = fmi_core::ModelInfo {
         model_name: "Limiter",
@@ -45,20 +52,23 @@ impl Model for Limiter {
     fn booleans() -> &'static [fmi_core::Variable] {
         &[]
     }
-    fn new() -> Self {
-        Limiter
+    fn initialize(v: &mut Values, _t: f64, _c: &Context) -> Result<Self, ModelError> {
+        Limiter::outputs(v);
+        Ok(Limiter)
     }
-    fn initialize(&mut self, v: &mut Values, _t: f64, _c: &Context) -> Result<(), ModelError> {
-        v[R::lim] = v[R::t_max].min(v[R::p_max] / v[R::omega].abs());
-        v[R::doubled] = 2.0 * v[R::gain];
+    fn do_step(
+        &mut self,
+        v: &mut Values,
+        _t: f64,
+        _h: f64,
+        _c: &Context,
+    ) -> Result<(), ModelError> {
+        Limiter::outputs(v);
         Ok(())
-    }
-    fn do_step(&mut self, v: &mut Values, t: f64, _h: f64, c: &Context) -> Result<(), ModelError> {
-        self.initialize(v, t, c)
     }
     fn save(&self, _w: &mut StateWriter) {}
-    fn load(&mut self, _r: &mut StateReader, _v: &Values) -> Result<(), StateError> {
-        Ok(())
+    fn load(_r: &mut StateReader, _v: &Values) -> Result<Self, StateError> {
+        Ok(Limiter)
     }
 }
 

@@ -37,15 +37,7 @@ macro_rules! lag_model {
             fn booleans() -> &'static [fmi_core::Variable] {
                 &[]
             }
-            fn new() -> Self {
-                $t { y: 0.0 }
-            }
-            fn initialize(
-                &mut self,
-                v: &mut Values,
-                _t: f64,
-                _c: &Context,
-            ) -> Result<(), ModelError> {
+            fn initialize(v: &mut Values, _t: f64, _c: &Context) -> Result<Self, ModelError> {
                 if v.reals[0].is_nan() || v.reals[0] <= 0.0 {
                     return Err(ModelError::Parameter {
                         name: "tau",
@@ -53,8 +45,8 @@ macro_rules! lag_model {
                         expected: "> 0".into(),
                     });
                 }
-                v.reals[2] = self.y;
-                Ok(())
+                v.reals[2] = 0.0;
+                Ok($t { y: 0.0 })
             }
             fn do_step(
                 &mut self,
@@ -73,9 +65,8 @@ macro_rules! lag_model {
             fn save(&self, w: &mut StateWriter) {
                 w.f64(self.y);
             }
-            fn load(&mut self, r: &mut StateReader, _v: &Values) -> Result<(), StateError> {
-                self.y = r.f64()?;
-                Ok(())
+            fn load(r: &mut StateReader, _v: &Values) -> Result<Self, StateError> {
+                Ok($t { y: r.f64()? })
             }
         }
     };

@@ -59,13 +59,10 @@ impl Model for Gain {
     fn booleans() -> &'static [fmi_core::Variable] {
         BOOLEANS
     }
-    fn new() -> Self {
-        Gain { z: 0.0 }
-    }
-    fn initialize(&mut self, v: &mut Values, _t: f64, _c: &Context) -> Result<(), ModelError> {
-        self.z = v[R::z0];
-        self.outputs(v);
-        Ok(())
+    fn initialize(v: &mut Values, _t: f64, _c: &Context) -> Result<Self, ModelError> {
+        let g = Gain { z: v[R::z0] };
+        g.outputs(v);
+        Ok(g)
     }
     fn do_step(&mut self, v: &mut Values, _t: f64, h: f64, _c: &Context) -> Result<(), ModelError> {
         self.z += h * (v[R::u] - self.z);
@@ -78,9 +75,8 @@ impl Model for Gain {
     fn save(&self, w: &mut StateWriter) {
         w.f64(self.z);
     }
-    fn load(&mut self, r: &mut StateReader, _v: &Values) -> Result<(), StateError> {
-        self.z = r.f64()?;
-        Ok(())
+    fn load(r: &mut StateReader, _v: &Values) -> Result<Self, StateError> {
+        Ok(Gain { z: r.f64()? })
     }
 }
 

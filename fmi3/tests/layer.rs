@@ -54,13 +54,10 @@ impl Model for Integrator {
     fn booleans() -> &'static [fmi_core::Variable] {
         BOOLEANS
     }
-    fn new() -> Self {
-        Integrator { x: 0.0, steps: 0 }
-    }
-    fn initialize(&mut self, v: &mut Values, _t: f64, _c: &Context) -> Result<(), ModelError> {
-        v[R::x] = self.x;
-        v[I::steps] = self.steps;
-        Ok(())
+    fn initialize(v: &mut Values, _t: f64, _c: &Context) -> Result<Self, ModelError> {
+        v[R::x] = 0.0;
+        v[I::steps] = 0;
+        Ok(Integrator { x: 0.0, steps: 0 })
     }
     fn do_step(&mut self, v: &mut Values, _t: f64, h: f64, _c: &Context) -> Result<(), ModelError> {
         if !v[B::frozen] {
@@ -75,10 +72,11 @@ impl Model for Integrator {
         w.f64(self.x);
         w.i32(self.steps);
     }
-    fn load(&mut self, r: &mut StateReader, _v: &Values) -> Result<(), StateError> {
-        self.x = r.f64()?;
-        self.steps = r.i32()?;
-        Ok(())
+    fn load(r: &mut StateReader, _v: &Values) -> Result<Self, StateError> {
+        Ok(Integrator {
+            x: r.f64()?,
+            steps: r.i32()?,
+        })
     }
 }
 

@@ -125,7 +125,7 @@ impl Step {
 
 #[derive(Debug, Clone)]
 pub struct TractionMotor {
-    cfg: Option<Config>,
+    cfg: Config,
     st: State,
 }
 
@@ -386,7 +386,7 @@ impl State {
 
 impl TractionMotor {
     fn write_outputs(&self, v: &mut Values, step: Option<(f64, &Step)>) {
-        let cfg = self.cfg.as_ref().expect("initialised");
+        let cfg = &self.cfg;
         let st = &self.st;
         v[R::omega_base] = cfg.dtc.envelope.omega_base();
         v[R::omega_fw] = cfg.dtc.envelope.omega_fw();
@@ -439,7 +439,7 @@ impl TractionMotor {
 
     /// The status of the step just taken, with a warning for each flag that rose.
     fn update_status(&mut self, ctx: &Context, demand: f64) {
-        let cfg = self.cfg.as_ref().expect("initialised");
+        let cfg = &self.cfg;
         let st = &mut self.st;
         let mut status = st.dtc.events;
         if st.omega.abs() > cfg.dtc.envelope.omega_max {
@@ -522,19 +522,7 @@ impl fmi_core::Model for TractionMotor {
         BOOLEANS
     }
 
-    fn new() -> Self {
-        TractionMotor {
-            cfg: None,
-            st: State::new(0.0, 0.0),
-        }
-    }
-
-    fn initialize(
-        &mut self,
-        v: &mut Values,
-        start_time: f64,
-        _ctx: &Context,
-    ) -> Result<(), ModelError> {
+    fn initialize(v: &mut Values, start_time: f64, _ctx: &Context) -> Result<Self, ModelError> {
         let mut cfg = Config::from_values(v)?;
         let omega = if cfg.lumped {
             v[R::omega_m_start]
@@ -542,14 +530,16 @@ impl fmi_core::Model for TractionMotor {
             v[R::omega_m]
         };
         cfg.envelope_at(omega);
-        self.st = State::new(start_time, omega);
-        self.cfg = Some(cfg);
-        self.write_outputs(v, None);
-        Ok(())
+        let motor = TractionMotor {
+            cfg,
+            st: State::new(start_time, omega),
+        };
+        motor.write_outputs(v, None);
+        Ok(motor)
     }
 
     fn do_step(&mut self, v: &mut Values, t: f64, h: f64, ctx: &Context) -> Result<(), ModelError> {
-        let cfg = self.cfg.as_mut().expect("initialised before stepping");
+        let cfg = &mut self.cfg;
         fmi_core::model::bounded_step(h, cfg.dtc.ts)?;
         let st = &mut self.st;
         st.dtc.events = 0;
@@ -584,11 +574,10 @@ impl fmi_core::Model for TractionMotor {
     }
 
     fn own_time(&self) -> Option<f64> {
-        self.cfg.as_ref().map(|_| self.st.t)
+        Some(self.st.t)
     }
 
     fn save(&self, w: &mut StateWriter) {
-        w.bool(self.cfg.is_some());
         let st = &self.st;
         let d = &st.dtc;
         for c in [st.psi_s, st.psi_r, st.i_s, st.i_r, d.psi_est, d.i_prev] {
@@ -612,7 +601,7 @@ impl fmi_core::Model for TractionMotor {
         w.u64(d.samples);
         w.u64(d.off_samples);
         w.u64(d.low_samples);
-        w.f64(self.cfg.as_ref().map_or(0.0, |c| c.env_omega));
+        w.f64(self.cfg.env_omega);
         w.i32(i32::from(st.status));
         w.bool(d.flux_up);
         w.bool(d.magnetised);
@@ -621,8 +610,7 @@ impl fmi_core::Model for TractionMotor {
         w.i32(i32::from(d.sector));
     }
 
-    fn load(&mut self, r: &mut StateReader, v: &Values) -> Result<(), StateError> {
-        let initialised = r.bool()?;
+    fn load(r: &mut StateReader, v: &Values) -> Result<Self, StateError> {
         let mut c = [C::new(0.0, 0.0); 6];
         for x in c.iter_mut() {
             *x = C::new(r.f64()?, r.f64()?);
@@ -650,11 +638,7 @@ impl fmi_core::Model for TractionMotor {
         let vector = small(r.i32()?, 0, 7, "inverter vector")? as u8;
         let sector = small(r.i32()?, 1, 6, "sector")? as u8;
         let status = small(status, 0, 127, "status")? as u8;
-        let mut cfg = if initialised {
-            Some(Config::from_values(v).map_err(|e| StateError::Malformed(e.to_string()))?)
-        } else {
-            None
-        };
+        let mut cfg = Config::from_values(v).map_err(|e| StateError::Malformed(e.to_string()))?;
         let dtc = Dtc {
             psi_est: c[4],
             i_prev: c[5],
@@ -673,7 +657,7 @@ impl fmi_core::Model for TractionMotor {
             low_samples,
             events: 0,
         };
-        self.st = State {
+        let st = State {
             psi_s: c[0],
             psi_r: c[1],
             i_s: c[2],
@@ -687,18 +671,15 @@ impl fmi_core::Model for TractionMotor {
             status,
             peak: 0.0,
         };
-        if let Some(cfg) = cfg.as_mut() {
-            self.st.check(cfg).map_err(StateError::Malformed)?;
-            if env_omega.is_nan() || env_omega.abs() > MAX_SPEED {
-                return Err(StateError::Malformed(format!(
-                    "envelope speed {} rad/s",
-                    fmi_core::error::show(env_omega)
-                )));
-            }
-            // The envelope of the last sample, as the outputs of a step without one use it.
-            cfg.envelope_at(env_omega);
+        st.check(&cfg).map_err(StateError::Malformed)?;
+        if env_omega.is_nan() || env_omega.abs() > MAX_SPEED {
+            return Err(StateError::Malformed(format!(
+                "envelope speed {} rad/s",
+                fmi_core::error::show(env_omega)
+            )));
         }
-        self.cfg = cfg;
-        Ok(())
+        // The envelope of the last sample, as the outputs of a step without one use it.
+        cfg.envelope_at(env_omega);
+        Ok(TractionMotor { cfg, st })
     }
 }

@@ -12,7 +12,7 @@ use fmi_core::{Context, ModelError, StateError, StateReader, StateWriter, Values
 
 #[derive(Debug, Clone)]
 pub struct MotorCar {
-    vehicle: Option<Box<Vehicle>>,
+    vehicle: Box<Vehicle>,
     y: Vec<f64>,
     energy0: f64,
     /// The force-derived outputs (loads, creep, mesh, suspension forces, accelerations,
@@ -76,8 +76,8 @@ impl MotorCar {
     pub fn state(&self) -> &[f64] {
         &self.y
     }
-    pub fn vehicle(&self) -> Option<&Vehicle> {
-        self.vehicle.as_deref()
+    pub fn vehicle(&self) -> &Vehicle {
+        &self.vehicle
     }
 
     fn inputs(v: &Values) -> [f64; 4] {
@@ -122,7 +122,7 @@ impl MotorCar {
 
     /// Outputs derived from the forces: one extra evaluation of the equations of motion.
     fn write_diagnostics(&self, v: &mut Values) {
-        let veh = self.vehicle.as_deref().expect("initialised");
+        let veh = &*self.vehicle;
         let mut d = Diag::default();
         let mut dy = [0.0; NY];
         veh.rhs(&self.y, &self.tm, &mut dy, Some(&mut d));
@@ -159,7 +159,7 @@ impl MotorCar {
 
     /// The mechanical energy (a pass over every element): computed only when asked for.
     fn write_energy(&self, v: &mut Values) {
-        let veh = self.vehicle.as_deref().expect("initialised");
+        let veh = &*self.vehicle;
         v[R::E_mech] = veh.energy(&self.y) - self.energy0;
     }
 
@@ -217,38 +217,24 @@ impl fmi_core::Model for MotorCar {
         &[]
     }
 
-    fn new() -> Self {
-        MotorCar {
-            vehicle: None,
-            y: vec![0.0; NY],
-            energy0: 0.0,
+    fn initialize(v: &mut Values, _start_time: f64, _ctx: &Context) -> Result<Self, ModelError> {
+        let veh = build(v)?;
+        let mut y = vec![0.0; NY];
+        running_state(&veh, v[R::v0], &mut y);
+        let mut car = MotorCar {
+            energy0: veh.energy(&y),
+            vehicle: Box::new(veh),
+            y,
             diagnostics_stale: false,
             energy_stale: false,
-            h: 2e-5,
-            multirate: true,
-            tm: [0.0; 4],
+            h: v[R::h_int],
+            multirate: v[I::multirate] == 1,
+            tm: Self::inputs(v),
             scratch: Box::new([[0.0; NY]; 5]),
             multirate_scratch: Box::default(),
-        }
-    }
-
-    fn initialize(
-        &mut self,
-        v: &mut Values,
-        _start_time: f64,
-        _ctx: &Context,
-    ) -> Result<(), ModelError> {
-        let veh = build(v)?;
-        let v0 = v[R::v0];
-        self.y = vec![0.0; NY];
-        running_state(&veh, v0, &mut self.y);
-        self.energy0 = veh.energy(&self.y);
-        self.h = v[R::h_int];
-        self.multirate = v[I::multirate] == 1;
-        self.tm = Self::inputs(v);
-        self.vehicle = Some(Box::new(veh));
-        self.write_outputs(v);
-        Ok(())
+        };
+        car.write_outputs(v);
+        Ok(car)
     }
 
     fn do_step(
@@ -260,10 +246,7 @@ impl fmi_core::Model for MotorCar {
     ) -> Result<(), ModelError> {
         fmi_core::model::bounded_step(h, self.h)?;
         let tm = Self::inputs(v);
-        let veh = self
-            .vehicle
-            .as_deref()
-            .expect("initialised before stepping");
+        let veh = &*self.vehicle;
         // The plan, before anything moves: multirate steps of 2 h_int, then single-rate
         // substeps of the rest, each at most h_int and the creep step (re-evaluated as the
         // car's speed changes).
@@ -339,7 +322,6 @@ impl fmi_core::Model for MotorCar {
     }
 
     fn save(&self, w: &mut StateWriter) {
-        w.bool(self.vehicle.is_some());
         w.bool(self.diagnostics_stale);
         w.bool(self.energy_stale);
         w.f64(self.energy0);
@@ -347,38 +329,41 @@ impl fmi_core::Model for MotorCar {
         w.f64s(&self.y);
     }
 
-    fn load(&mut self, r: &mut StateReader, v: &Values) -> Result<(), StateError> {
-        let initialised = r.bool()?;
-        self.diagnostics_stale = r.bool()?;
-        self.energy_stale = r.bool()?;
-        self.energy0 = r.f64()?;
-        r.f64s_into(&mut self.tm)?;
-        if let Some(t) = self.tm.iter().find(|t| !t.is_finite()) {
+    fn load(r: &mut StateReader, v: &Values) -> Result<Self, StateError> {
+        let diagnostics_stale = r.bool()?;
+        let energy_stale = r.bool()?;
+        let energy0 = r.f64()?;
+        let mut tm = [0.0; 4];
+        r.f64s_into(&mut tm)?;
+        if let Some(t) = tm.iter().find(|t| !t.is_finite()) {
             return Err(StateError::Malformed(format!(
                 "motor torque {t} is not finite"
             )));
         }
-        r.f64s_into(&mut self.y)?;
+        let mut y = vec![0.0; NY];
+        r.f64s_into(&mut y)?;
         // A state the car can reach: finite, positions, angles and speeds below 1e9 (a
         // wheel turns 2.3e5 rad in 100 km).
-        if let Some(k) = self.y.iter().position(|x| !x.is_finite() || x.abs() > 1e9) {
+        if let Some(k) = y.iter().position(|x| !x.is_finite() || x.abs() > 1e9) {
             return Err(StateError::Malformed(format!(
                 "state variable {k} = {} is not finite or beyond 1e9",
-                self.y[k]
+                y[k]
             )));
         }
-        if !self.energy0.is_finite() {
+        if !energy0.is_finite() {
             return Err(StateError::Malformed("initial energy is not finite".into()));
         }
-        self.h = v[R::h_int];
-        self.multirate = v[I::multirate] == 1;
-        self.vehicle = if initialised {
-            Some(Box::new(
-                build(v).map_err(|e| StateError::Malformed(e.to_string()))?,
-            ))
-        } else {
-            None
-        };
-        Ok(())
+        Ok(MotorCar {
+            vehicle: Box::new(build(v).map_err(|e| StateError::Malformed(e.to_string()))?),
+            y,
+            energy0,
+            diagnostics_stale,
+            energy_stale,
+            h: v[R::h_int],
+            multirate: v[I::multirate] == 1,
+            tm,
+            scratch: Box::new([[0.0; NY]; 5]),
+            multirate_scratch: Box::default(),
+        })
     }
 }

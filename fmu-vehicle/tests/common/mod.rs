@@ -62,7 +62,7 @@ impl Car {
         }
     }
     pub fn state(&self) -> &[f64] {
-        self.inst.model().state()
+        self.inst.model().expect("initialised").state()
     }
 }
 
