@@ -83,7 +83,8 @@ fn info(path: &Path) -> Result<(), Error> {
         "identifier  {}\n",
         md.cs_model_identifier.clone().unwrap_or_default()
     );
-    for causality in ["input", "output", "parameter"] {
+    use cosim::md::Causality;
+    for causality in [Causality::Input, Causality::Output, Causality::Parameter] {
         let vars: Vec<_> = md
             .variables
             .iter()

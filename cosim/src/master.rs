@@ -13,7 +13,7 @@
 use crate::error::{Error, Result};
 use crate::fmu::Fmu;
 use crate::instance::Instance;
-use crate::md::Kind;
+use crate::md::{Causality, Kind};
 use crate::output::OutputDir;
 use crate::scenario::{Algorithm, Condition, Scenario, split_ref};
 use std::collections::BTreeMap;
@@ -419,7 +419,10 @@ impl System {
         for inst in &mut self.instances {
             let md = inst.fmu.md().clone();
             for v in md.variables.iter().filter(|v| {
-                matches!(v.causality.as_str(), "parameter" | "calculatedParameter") && !v.array
+                matches!(
+                    v.causality,
+                    Causality::Parameter | Causality::CalculatedParameter
+                ) && !v.array
             }) {
                 let x = match v.kind {
                     Kind::Real => {

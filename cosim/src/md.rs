@@ -3,6 +3,7 @@
 //! master's reals, integers and booleans (FMI 2.0's `Real`, `Integer`, `Boolean`), its
 //! `instantiationToken` is the `guid`.
 
+pub use fmi_core::variables::{Causality, Initial, Variability};
 use quick_xml::Reader;
 use quick_xml::events::{BytesStart, Event};
 
@@ -36,8 +37,10 @@ pub struct ScalarVariable {
     pub name: String,
     pub value_reference: u32,
     pub kind: Kind,
-    pub causality: String,
-    pub variability: String,
+    /// The schema's enums, shared with the exporters' writers (`fmi_core::variables`).
+    pub causality: Causality,
+    pub variability: Variability,
+    pub initial: Option<Initial>,
     pub start: Option<String>,
     pub unit: Option<String>,
     pub description: String,
@@ -139,7 +142,7 @@ pub fn parse(xml: &str) -> Result<ModelDescription, String> {
             if let Some(kind) = kind3(e.name().as_ref()) {
                 let mut v = variable(e, kind)?;
                 if e.name().as_ref() == b"Float32" && attr(e, "variability")?.is_none() {
-                    v.variability = "continuous".into();
+                    v.variability = Variability::Continuous;
                 }
                 match (empty, md.as_mut()) {
                     (true, Some(m)) => m.variables.push(v),
@@ -295,6 +298,19 @@ fn kind3(tag: &[u8]) -> Option<Kind> {
     })
 }
 
+/// The attribute `key` of variable `name` read as one of the schema's enums, `default` when
+/// absent; an unknown spelling is an error naming the variable.
+fn parse_or<T: std::str::FromStr<Err = String>>(
+    e: &BytesStart,
+    key: &str,
+    name: &str,
+    default: T,
+) -> Result<T, String> {
+    attr(e, key)?.map_or(Ok(default), |x| {
+        x.parse().map_err(|m| format!("variable '{name}': {m}"))
+    })
+}
+
 /// A variable from the attributes of FMI 2.0's `ScalarVariable` (its type element fills in
 /// kind, start and unit) or of FMI 3.0's type element (which carries them).
 fn variable(e: &BytesStart, kind: Kind) -> Result<ScalarVariable, String> {
@@ -306,15 +322,20 @@ fn variable(e: &BytesStart, kind: Kind) -> Result<ScalarVariable, String> {
             .parse()
             .map_err(|_| format!("variable '{name}': bad valueReference '{vr}'"))?,
         kind,
-        causality: attr(e, "causality")?.unwrap_or_else(|| "local".into()),
-        variability: attr(e, "variability")?.unwrap_or_else(|| {
+        causality: parse_or(e, "causality", &name, Causality::Local)?,
+        variability: parse_or(
+            e,
+            "variability",
+            &name,
             if kind == Kind::Real {
-                "continuous"
+                Variability::Continuous
             } else {
-                "discrete"
-            }
-            .into()
-        }),
+                Variability::Discrete
+            },
+        )?,
+        initial: attr(e, "initial")?
+            .map(|x| x.parse().map_err(|m| format!("variable '{name}': {m}")))
+            .transpose()?,
         start: attr(e, "start")?,
         unit: attr(e, "unit")?,
         description: attr(e, "description")?.unwrap_or_default(),

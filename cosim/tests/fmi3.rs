@@ -61,7 +61,33 @@ fn an_fmi3_description_reads_into_the_masters_shape() {
     assert!(m.units.is_empty());
     // xs:boolean "1" is true; Float32 is continuous unless declared otherwise.
     assert!(m.once_per_process);
-    assert_eq!(m.variable("f").unwrap().variability, "continuous");
+    assert_eq!(
+        m.variable("f").unwrap().variability,
+        cosim::md::Variability::Continuous
+    );
+}
+
+#[test]
+fn the_reader_parses_the_writers_schema_and_names_an_unknown_spelling() {
+    use cosim::md::{Causality, Initial};
+    // Our FMUs' own descriptions, written by fmi2 and fmi3, read back into the same enums.
+    let m = md::parse(
+        &std::fs::read_to_string(root().join("modelDescription/fmi3/TractionMotor.xml")).unwrap(),
+    )
+    .unwrap();
+    let omega_base = m.variable("omega_base").unwrap();
+    assert_eq!(omega_base.causality, Causality::CalculatedParameter);
+    assert_eq!(omega_base.initial, Some(Initial::Calculated));
+    assert_eq!(
+        m.variable("time").unwrap().causality,
+        Causality::Independent
+    );
+    let bad = FMI3_DESCRIPTION.replace(
+        r#"name="b" valueReference="3" causality="input""#,
+        r#"name="b" valueReference="3" causality="inptu""#,
+    );
+    let e = md::parse(&bad).unwrap_err();
+    assert!(e.contains("variable 'b': unknown causality 'inptu'"), "{e}");
 }
 
 #[test]

@@ -80,7 +80,7 @@ fn imports_our_fmus_like_any_tool() {
         c.md()
             .variables
             .iter()
-            .filter(|v| v.causality == "input")
+            .filter(|v| v.causality == cosim::md::Causality::Input)
             .count(),
         4
     );

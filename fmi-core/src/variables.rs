@@ -17,6 +17,10 @@ pub enum Causality {
     Input,
     Output,
     Local,
+    /// The independent variable (FMI 3.0 declares `time` so; FMI 2.0 may).
+    Independent,
+    /// An FMI 3.0 parameter set only in Configuration Mode.
+    StructuralParameter,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -240,6 +244,8 @@ impl Causality {
             Causality::Input => "input",
             Causality::Output => "output",
             Causality::Local => "local",
+            Causality::Independent => "independent",
+            Causality::StructuralParameter => "structuralParameter",
         }
     }
 }
@@ -265,6 +271,44 @@ impl Initial {
         }
     }
 }
+
+/// The schema's names, read back: the writer's `as_str` and an importer's parse are one
+/// table, so a reader and a writer cannot disagree on a spelling.
+macro_rules! parse_from_as_str {
+    ($T:ident, [$($v:ident),*]) => {
+        impl std::str::FromStr for $T {
+            type Err = String;
+            fn from_str(s: &str) -> Result<$T, String> {
+                [$($T::$v),*]
+                    .into_iter()
+                    .find(|x| x.as_str() == s)
+                    .ok_or_else(|| format!("unknown {} '{s}'", stringify!($T).to_lowercase()))
+            }
+        }
+        impl std::fmt::Display for $T {
+            fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str(self.as_str())
+            }
+        }
+    };
+}
+parse_from_as_str!(
+    Causality,
+    [
+        Parameter,
+        CalculatedParameter,
+        Input,
+        Output,
+        Local,
+        Independent,
+        StructuralParameter
+    ]
+);
+parse_from_as_str!(
+    Variability,
+    [Constant, Fixed, Tunable, Discrete, Continuous]
+);
+parse_from_as_str!(Initial, [Exact, Approx, Calculated]);
 
 impl Kind {
     pub fn as_str(self) -> &'static str {

@@ -158,7 +158,7 @@ pub fn sweep(fmu_path: &Path, overrides: &[String], speeds: usize) -> Result<Swe
             .map_err(|_| Error::Usage(format!("--set {o}: '{value}' is not a number")))?;
         let r = vr(&fmu, name.trim())?;
         let v = fmu.md().variable(name.trim()).expect("checked");
-        if v.kind != Kind::Real || v.causality != "parameter" {
+        if v.kind != Kind::Real || v.causality != cosim::md::Causality::Parameter {
             return Err(Error::Usage(format!(
                 "--set {o}: '{name}' is not a real parameter"
             )));
