@@ -26,6 +26,27 @@ pub struct ModelInfo {
     pub default_experiment: DefaultExperiment,
 }
 
+impl ModelInfo {
+    /// The facts of a toy model, as the layers' tests declare theirs: the name as model
+    /// identifier, "test" as author, copyright and licence, a 1 s experiment at `step_size`.
+    pub const fn toy(name: &'static str, description: &'static str, step_size: f64) -> ModelInfo {
+        ModelInfo {
+            model_name: name,
+            model_identifier: name,
+            description,
+            author: "test",
+            version: "0",
+            copyright: "test",
+            license: "test",
+            default_experiment: DefaultExperiment {
+                start_time: 0.0,
+                stop_time: 1.0,
+                step_size,
+            },
+        }
+    }
+}
+
 /// What a model may use while it initialises or steps.
 pub struct Context<'a> {
     pub log: &'a Logger,

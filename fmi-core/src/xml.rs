@@ -122,6 +122,24 @@ pub fn root_attributes(
     ]
 }
 
+/// The checked declarations of `M` and a writer with `fmiModelDescription` opened: its
+/// `fmiVersion`, [`root_attributes`] and the version's `extra` attributes.
+pub fn begin<M: Model>(
+    version: &str,
+    token_name: &'static str,
+    token: String,
+    tool: &str,
+    extra: &[(&'static str, &str)],
+) -> Result<W, String> {
+    check::<M>()?;
+    let mut w = writer();
+    let mut attrs = vec![("fmiVersion", version.to_string())];
+    attrs.extend(root_attributes(&M::INFO, token_name, token, tool));
+    attrs.extend(extra.iter().map(|&(k, v)| (k, v.to_string())));
+    start(&mut w, "fmiModelDescription", &attrs);
+    Ok(w)
+}
+
 /// `dependencies` and `dependenciesKind` of one unknown, each known written by `known`.
 pub fn dependency_attributes(
     u: &crate::structure::Unknown,
@@ -204,6 +222,22 @@ pub fn units_categories_experiment<M: Model>(w: &mut W) {
             ("stepSize", num(de.step_size)),
         ],
     );
+}
+
+/// A variable's `name`, `valueReference` (`vr`, the version's), `description`, `causality`,
+/// `variability` and `initial` attributes, in schema order.
+pub fn variable_attributes(v: &Variable, vr: u32) -> Vec<(&'static str, String)> {
+    let mut attrs = vec![
+        ("name", v.name.to_string()),
+        ("valueReference", vr.to_string()),
+        ("description", v.description.to_string()),
+        ("causality", v.causality.as_str().into()),
+        ("variability", v.variability.as_str().into()),
+    ];
+    if let Some(i) = v.initial {
+        attrs.push(("initial", i.as_str().into()));
+    }
+    attrs
 }
 
 /// A variable's `unit`, `displayUnit`, `min`, `max` and `start` attributes, in schema order.

@@ -29,20 +29,8 @@ impl Limiter {
 }
 
 impl Model for Limiter {
-    const INFO: fmi_core::ModelInfo = fmi_core::ModelInfo {
-        model_name: "Limiter",
-        model_identifier: "Limiter",
-        description: "a limit that binds only at speed",
-        author: "test",
-        version: "0",
-        copyright: "test",
-        license: "test",
-        default_experiment: fmi_core::DefaultExperiment {
-            start_time: 0.0,
-            stop_time: 1.0,
-            step_size: 0.1,
-        },
-    };
+    const INFO: fmi_core::ModelInfo =
+        fmi_core::ModelInfo::toy("Limiter", "a limit that binds only at speed", 0.1);
     fn reals() -> &'static [fmi_core::Variable] {
         REALS
     }

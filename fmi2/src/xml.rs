@@ -14,19 +14,14 @@ pub const GENERATION_TOOL: &str = concat!(
 
 /// The complete modelDescription.xml.
 pub fn model_description<M: Model>() -> Result<String, String> {
-    check::<M>()?;
     let info = &M::INFO;
-    let mut w = writer();
-    start(
-        &mut w,
-        "fmiModelDescription",
-        &[
-            vec![("fmiVersion", "2.0".to_string())],
-            root_attributes(info, "guid", guid::<M>(), GENERATION_TOOL),
-            vec![("numberOfEventIndicators", "0".into())],
-        ]
-        .concat(),
-    );
+    let mut w = begin::<M>(
+        "2.0",
+        "guid",
+        guid::<M>(),
+        GENERATION_TOOL,
+        &[("numberOfEventIndicators", "0")],
+    )?;
     empty(
         &mut w,
         "CoSimulation",
@@ -49,18 +44,8 @@ pub fn model_description<M: Model>() -> Result<String, String> {
 
     let vars = all_variables::<M>();
     start(&mut w, "ModelVariables", &[]);
-    for (vr, v) in &vars {
-        let mut attrs = vec![
-            ("name", v.name.to_string()),
-            ("valueReference", vr.to_string()),
-            ("description", v.description.to_string()),
-            ("causality", v.causality.as_str().into()),
-            ("variability", v.variability.as_str().into()),
-        ];
-        if let Some(i) = v.initial {
-            attrs.push(("initial", i.as_str().into()));
-        }
-        start(&mut w, "ScalarVariable", &attrs);
+    for &(vr, v) in &vars {
+        start(&mut w, "ScalarVariable", &variable_attributes(v, vr));
         let ta = value_attributes(v);
         empty(&mut w, v.kind.as_str(), &ta);
         end(&mut w, "ScalarVariable");

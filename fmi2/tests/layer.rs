@@ -27,7 +27,8 @@ struct Lag {
 macro_rules! lag_model {
     ($t:ident, $name:literal, $table:ident) => {
         impl Model for $t {
-            const INFO: fmi_core::ModelInfo = info_const($name);
+            const INFO: fmi_core::ModelInfo =
+                fmi_core::ModelInfo::toy($name, "first-order lag", 0.01);
             fn reals() -> &'static [fmi_core::Variable] {
                 $table
             }
@@ -70,23 +71,6 @@ macro_rules! lag_model {
             }
         }
     };
-}
-
-const fn info_const(name: &'static str) -> fmi_core::ModelInfo {
-    fmi_core::ModelInfo {
-        model_name: name,
-        model_identifier: name,
-        description: "first-order lag",
-        author: "test",
-        version: "0",
-        copyright: "test",
-        license: "test",
-        default_experiment: fmi_core::DefaultExperiment {
-            start_time: 0.0,
-            stop_time: 1.0,
-            step_size: 0.01,
-        },
-    }
 }
 
 lag_model!(Lag, "Lag", REALS);

@@ -36,20 +36,7 @@ impl Gain {
 }
 
 impl Model for Gain {
-    const INFO: fmi_core::ModelInfo = fmi_core::ModelInfo {
-        model_name: "Gain",
-        model_identifier: "Gain",
-        description: "gain beside a lag",
-        author: "test",
-        version: "0",
-        copyright: "test",
-        license: "test",
-        default_experiment: fmi_core::DefaultExperiment {
-            start_time: 0.0,
-            stop_time: 1.0,
-            step_size: 0.1,
-        },
-    };
+    const INFO: fmi_core::ModelInfo = fmi_core::ModelInfo::toy("Gain", "gain beside a lag", 0.1);
     fn reals() -> &'static [fmi_core::Variable] {
         REALS
     }

@@ -16,23 +16,14 @@ pub const GENERATION_TOOL: &str = concat!(
 
 /// The complete modelDescription.xml.
 pub fn model_description<M: Model>() -> Result<String, String> {
-    check::<M>()?;
     let info = &M::INFO;
-    let mut w = writer();
-    start(
-        &mut w,
-        "fmiModelDescription",
-        &[
-            vec![("fmiVersion", "3.0".to_string())],
-            root_attributes(
-                info,
-                "instantiationToken",
-                Fmi3::token::<M>(),
-                GENERATION_TOOL,
-            ),
-        ]
-        .concat(),
-    );
+    let mut w = begin::<M>(
+        "3.0",
+        "instantiationToken",
+        Fmi3::token::<M>(),
+        GENERATION_TOOL,
+        &[],
+    )?;
     empty(
         &mut w,
         "CoSimulation",
@@ -71,19 +62,7 @@ pub fn model_description<M: Model>() -> Result<String, String> {
     }
     empty(&mut w, "Float64", &time);
     for &(index, v) in &vars {
-        let mut attrs = vec![
-            ("name", v.name.to_string()),
-            (
-                "valueReference",
-                Fmi3::value_reference(v.kind, index).to_string(),
-            ),
-            ("description", v.description.to_string()),
-            ("causality", v.causality.as_str().into()),
-            ("variability", v.variability.as_str().into()),
-        ];
-        if let Some(i) = v.initial {
-            attrs.push(("initial", i.as_str().into()));
-        }
+        let mut attrs = variable_attributes(v, Fmi3::value_reference(v.kind, index));
         attrs.extend(value_attributes(v));
         empty(&mut w, Fmi3::type_name(v.kind), &attrs);
     }

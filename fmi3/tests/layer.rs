@@ -31,20 +31,7 @@ struct Integrator {
 }
 
 impl Model for Integrator {
-    const INFO: fmi_core::ModelInfo = fmi_core::ModelInfo {
-        model_name: "Integrator",
-        model_identifier: "Integrator",
-        description: "toy integrator",
-        author: "test",
-        version: "0",
-        copyright: "test",
-        license: "test",
-        default_experiment: fmi_core::DefaultExperiment {
-            start_time: 0.0,
-            stop_time: 1.0,
-            step_size: 0.1,
-        },
-    };
+    const INFO: fmi_core::ModelInfo = fmi_core::ModelInfo::toy("Integrator", "toy integrator", 0.1);
     fn reals() -> &'static [fmi_core::Variable] {
         REALS
     }

@@ -192,7 +192,7 @@ pub fn sweep(fmu_path: &Path, overrides: &[String], speeds: usize) -> Result<Swe
 
 /// Writes `envelope.csv` and `envelope.png` into `out`.
 pub fn write(sweep: &Sweep, out: &Path) -> Result<Vec<PathBuf>> {
-    std::fs::create_dir_all(out).map_err(Error::file("create", out))?;
+    std::fs::create_dir_all(out).map_err(cosim::error::Error::file("create", out))?;
     let csv = out.join("envelope.csv");
     let columns: Vec<String> = COLUMNS.iter().map(|c| c.to_string()).collect();
     let mut w = cosim::csv::CsvWriter::create(&csv, &columns)?;

@@ -56,7 +56,7 @@ fn write_report(dir: &Path, md: &str, figures: &[PathBuf]) -> Result<(), Error> 
         out!("wrote {}\n", p.display());
     }
     let path = dir.join("report.md");
-    std::fs::write(&path, md).map_err(Error::file("write", &path))?;
+    std::fs::write(&path, md).map_err(cosim::error::Error::file("write", &path))?;
     out!("{md}");
     out!("wrote {}\n", path.display());
     Ok(())
