@@ -84,6 +84,21 @@ impl Variable {
         }
     }
 
+    /// A fixed parameter of `kind` with its default value.
+    const fn fixed(
+        name: &'static str,
+        kind: Kind,
+        start: Start,
+        description: &'static str,
+    ) -> Self {
+        let mut v = Self::base(name, kind, description);
+        v.causality = Causality::Parameter;
+        v.variability = Variability::Fixed;
+        v.initial = Some(Initial::Exact);
+        v.start = start;
+        v
+    }
+
     /// A fixed real parameter with its default value.
     pub const fn parameter(
         name: &'static str,
@@ -91,11 +106,7 @@ impl Variable {
         unit: &'static str,
         description: &'static str,
     ) -> Self {
-        let mut v = Self::base(name, Kind::Real, description);
-        v.causality = Causality::Parameter;
-        v.variability = Variability::Fixed;
-        v.initial = Some(Initial::Exact);
-        v.start = Start::Real(start);
+        let mut v = Self::fixed(name, Kind::Real, Start::Real(start), description);
         v.unit = Some(unit);
         v
     }
@@ -143,12 +154,7 @@ impl Variable {
         start: i32,
         description: &'static str,
     ) -> Self {
-        let mut v = Self::base(name, Kind::Integer, description);
-        v.causality = Causality::Parameter;
-        v.variability = Variability::Fixed;
-        v.initial = Some(Initial::Exact);
-        v.start = Start::Integer(start);
-        v
+        Self::fixed(name, Kind::Integer, Start::Integer(start), description)
     }
 
     /// A discrete integer output.
@@ -166,12 +172,7 @@ impl Variable {
         start: bool,
         description: &'static str,
     ) -> Self {
-        let mut v = Self::base(name, Kind::Boolean, description);
-        v.causality = Causality::Parameter;
-        v.variability = Variability::Fixed;
-        v.initial = Some(Initial::Exact);
-        v.start = Start::Boolean(start);
-        v
+        Self::fixed(name, Kind::Boolean, Start::Boolean(start), description)
     }
 
     /// Declares the display unit (e.g. `rpm` for `rad/s`).

@@ -15,6 +15,7 @@
 //! function-pointer types, which the importer in `cosim` uses too.
 
 pub mod calls;
+pub mod driver;
 pub mod ffi;
 pub mod fuzz;
 pub mod types;

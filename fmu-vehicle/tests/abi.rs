@@ -1,81 +1,43 @@
 //! MotorCar through its exported C functions: refused parameters name the culprit, NaN
 //! inputs and a diverging integration give fmi2Error (never NaN outputs), states continue
-//! bit-identically. (The call-sequence machinery is shared with TractionMotor and tested
-//! exhaustively there.)
+//! bit-identically, a parameter file in resources. (The layer's call sequence and bad
+//! arguments are tested on a toy model beside it, `fmi2/tests/abi.rs`.)
 
+use fmi2::driver::Driver;
 use fmi2::types::*;
+use fmu_vehicle::MotorCar;
 use fmu_vehicle::fmi2_exports::*;
 use fmu_vehicle::variables::R;
-use std::ffi::{CStr, CString, c_char, c_int, c_void};
+use std::ffi::c_char;
 use std::ptr::null_mut;
-use std::sync::Mutex;
 
-type Log = Mutex<Vec<String>>;
-unsafe extern "C" fn logger(
-    env: *mut c_void,
-    _n: *const c_char,
-    _s: c_int,
-    _c: *const c_char,
-    msg: *const c_char,
-) {
-    // SAFETY: env is the &Log passed at instantiation; msg is a C string from the FMU.
-    let log = unsafe { &*(env as *const Log) };
-    log.lock().unwrap().push(
-        unsafe { CStr::from_ptr(msg) }
-            .to_string_lossy()
-            .into_owned(),
+type Car = Driver<MotorCar>;
+
+/// Instantiated, set up, in Initialization Mode.
+fn entered() -> Car {
+    let car = Car::new();
+    // SAFETY: a live instance.
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(car.c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode(car.c), fmi2OK);
+    }
+    car
+}
+
+/// Leaves Initialization Mode.
+fn init(car: &Car) -> fmi2Status {
+    // SAFETY: a live instance.
+    unsafe { fmi2ExitInitializationMode(car.c) }
+}
+
+/// The real values after each of `n` steps of 1e-4 s from `t0`, as bit patterns.
+fn run_from(car: &Car, t0: f64, n: usize) -> Vec<u64> {
+    assert!(
+        (car.time() - t0).abs() < 1e-12,
+        "at {} s, not {t0} s",
+        car.time()
     );
-}
-
-struct Car {
-    c: fmi2Component,
-    log: Box<Log>,
-    _cb: Box<fmi2CallbackFunctions>,
-}
-
-impl Car {
-    fn new() -> Car {
-        let (c, log, cb) = instantiate(None);
-        assert!(!c.is_null());
-        unsafe {
-            assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
-            assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
-        }
-        Car { c, log, _cb: cb }
-    }
-
-    fn set(&self, r: R, x: f64) -> fmi2Status {
-        unsafe { fmi2SetReal(self.c, &r.vr(), 1, &x) }
-    }
-    fn init(&self) -> fmi2Status {
-        unsafe { fmi2ExitInitializationMode(self.c) }
-    }
-    fn last(&self) -> String {
-        self.log.lock().unwrap().last().cloned().unwrap_or_default()
-    }
-    fn run(&self, t0: f64, n: usize) -> Vec<u64> {
-        let vrs: Vec<u32> = (0..fmu_vehicle::variables::REALS.len() as u32).collect();
-        let mut out = Vec::new();
-        let mut v = vec![0.0; vrs.len()];
-        for k in 0..n {
-            assert_eq!(
-                unsafe { fmi2DoStep(self.c, t0 + k as f64 * 1e-4, 1e-4, 1) },
-                fmi2OK
-            );
-            assert_eq!(
-                unsafe { fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) },
-                fmi2OK
-            );
-            out.extend(v.iter().map(|x| x.to_bits()));
-        }
-        out
-    }
-}
-
-impl Drop for Car {
-    fn drop(&mut self) {
-        unsafe { fmi2FreeInstance(self.c) };
-    }
+    car.run(n, 1e-4)
 }
 
 #[test]
@@ -97,41 +59,46 @@ fn impossible_parameters_are_refused_by_name() {
         (R::l_t, 1e300, "'l_t' = 1e300"),
         (R::h_f, 1e300, "'h_f' = 1e300"),
     ] {
-        let car = Car::new();
-        assert_eq!(car.set(r, bad), fmi2OK);
-        assert_eq!(car.init(), fmi2Error, "{r:?} = {bad} accepted");
+        let car = entered();
+        assert_eq!(car.set(r.vr(), bad), fmi2OK);
+        assert_eq!(init(&car), fmi2Error, "{r:?} = {bad} accepted");
         assert!(
-            car.last().contains(needle),
+            car.last_error().contains(needle),
             "'{}' does not mention {needle}",
-            car.last()
+            car.last_error()
         );
         // Nothing lost: restore and initialise.
         let good = match r.spec().start {
             fmi_core::Start::Real(x) => x,
             _ => unreachable!(),
         };
-        assert_eq!(car.set(r, good), fmi2OK, "{r:?} restore: {}", car.last());
-        assert_eq!(car.init(), fmi2OK);
+        assert_eq!(
+            car.set(r.vr(), good),
+            fmi2OK,
+            "{r:?} restore: {}",
+            car.last_error()
+        );
+        assert_eq!(init(&car), fmi2OK);
     }
 }
 
 #[test]
 fn nan_torque_and_divergence_are_errors_not_nan_outputs() {
-    let car = Car::new();
-    assert_eq!(car.init(), fmi2OK);
-    car.set(R::T_m1, f64::NAN);
+    let car = entered();
+    assert_eq!(init(&car), fmi2OK);
+    car.set(R::T_m1.vr(), f64::NAN);
     assert_eq!(unsafe { fmi2DoStep(car.c, 0.0, 1e-4, 1) }, fmi2Error);
-    assert!(car.last().contains("'T_m1'"), "{}", car.last());
-    car.set(R::T_m1, 100.0);
+    assert!(car.last_error().contains("'T_m1'"), "{}", car.last_error());
+    car.set(R::T_m1.vr(), 100.0);
     assert_eq!(unsafe { fmi2DoStep(car.c, 0.0, 1e-4, 1) }, fmi2OK);
 
     // An internal step far beyond the RK4 stability limit of the 1.6 kHz mesh diverges (at
     // speed: at rest the creep-step rule would take smaller steps).
-    let car = Car::new();
-    car.set(R::h_int, 1e-3);
-    car.set(R::v0, 30.0);
-    assert_eq!(car.init(), fmi2OK);
-    car.set(R::T_m1, 2500.0);
+    let car = entered();
+    car.set(R::h_int.vr(), 1e-3);
+    car.set(R::v0.vr(), 30.0);
+    assert_eq!(init(&car), fmi2OK);
+    car.set(R::T_m1.vr(), 2500.0);
     let mut status = fmi2OK;
     let mut t = 0.0;
     for _ in 0..200 {
@@ -142,7 +109,11 @@ fn nan_torque_and_divergence_are_errors_not_nan_outputs() {
         t += 1e-2;
     }
     assert_eq!(status, fmi2Error);
-    assert!(car.last().contains("diverged"), "{}", car.last());
+    assert!(
+        car.last_error().contains("diverged"),
+        "{}",
+        car.last_error()
+    );
     let mut v = 0.0;
     assert_eq!(unsafe { fmi2GetReal(car.c, &R::v.vr(), 1, &mut v) }, fmi2OK);
     assert!(v.is_finite(), "outputs keep the last finite values");
@@ -155,16 +126,16 @@ fn nan_torque_and_divergence_are_errors_not_nan_outputs() {
 
 #[test]
 fn state_serialization_continues_bit_identically() {
-    let car = Car::new();
-    assert_eq!(car.init(), fmi2OK);
+    let car = entered();
+    assert_eq!(init(&car), fmi2OK);
     for r in [R::T_m1, R::T_m2, R::T_m3, R::T_m4] {
-        car.set(r, 2500.0);
+        car.set(r.vr(), 2500.0);
     }
-    car.run(0.0, 50);
+    run_from(&car, 0.0, 50);
     let mut s: fmi2FMUstate = null_mut();
     unsafe {
         assert_eq!(fmi2GetFMUstate(car.c, &mut s), fmi2OK);
-        let first = car.run(50e-4, 100);
+        let first = run_from(&car, 50e-4, 100);
         let mut size = 0;
         assert_eq!(fmi2SerializedFMUstateSize(car.c, s, &mut size), fmi2OK);
         let mut bytes = vec![0 as c_char; size];
@@ -172,45 +143,29 @@ fn state_serialization_continues_bit_identically() {
             fmi2SerializeFMUstate(car.c, s, bytes.as_mut_ptr(), size),
             fmi2OK
         );
-        let other = Car::new();
+        let other = entered();
         let mut s2: fmi2FMUstate = null_mut();
         assert_eq!(
             fmi2DeSerializeFMUstate(other.c, bytes.as_ptr(), size, &mut s2),
             fmi2OK
         );
         assert_eq!(fmi2SetFMUstate(other.c, s2), fmi2OK);
-        assert_eq!(other.run(50e-4, 100), first);
+        assert_eq!(run_from(&other, 50e-4, 100), first);
         assert_eq!(fmi2SetFMUstate(car.c, s), fmi2OK);
-        assert_eq!(car.run(50e-4, 100), first);
+        assert_eq!(run_from(&car, 50e-4, 100), first);
         fmi2FreeFMUstate(car.c, &mut s);
         fmi2FreeFMUstate(other.c, &mut s2);
     }
 }
 
-/// Instantiates MotorCar with a capturing logger and, optionally, a resources folder.
-fn instantiate(
-    resources: Option<&std::path::Path>,
-) -> (fmi2Component, Box<Log>, Box<fmi2CallbackFunctions>) {
-    let log = Box::new(Mutex::new(Vec::new()));
-    let cb = Box::new(fmi2CallbackFunctions::with_logger(
-        logger,
-        &*log as *const Log as *mut c_void,
-    ));
-    let guid = CString::new(fmi_core::guid::guid::<fmu_vehicle::MotorCar>()).unwrap();
-    let uri = resources.map(|r| CString::new(format!("file://{}", r.display())).unwrap());
-    let res = uri.as_ref().map_or(std::ptr::null(), |u| u.as_ptr());
-    let c = unsafe {
-        fmi2Instantiate(
-            c"car".as_ptr(),
-            fmi2CoSimulation,
-            guid.as_ptr(),
-            res,
-            &*cb,
-            0,
-            0,
-        )
-    };
-    (c, log, cb)
+/// A MotorCar instance with `dir` as its resources folder, or the log of its refusal.
+fn with_resources(dir: &std::path::Path) -> Result<Car, Box<fmi2::driver::Log>> {
+    let g = fmi2::driver::guid::<MotorCar>();
+    Car::instantiate(
+        &g,
+        fmi2CoSimulation,
+        Some(&format!("file://{}", dir.display())),
+    )
 }
 
 #[test]
@@ -223,8 +178,8 @@ fn parameter_file_in_resources_sets_defaults_and_fmi_setters_win() {
         "# lighter body, wet rail\nm_c = 35_100.0\nadhesion = 1\nlambda = 0.1 # conicity\n",
     )
     .unwrap();
-    let (c, _log, _cb) = instantiate(Some(&dir));
-    assert!(!c.is_null());
+    let car = with_resources(&dir).unwrap_or_else(|_| panic!("refused"));
+    let c = car.c;
     let read = |r: R| {
         let mut x = 0.0;
         assert_eq!(unsafe { fmi2GetReal(c, &r.vr(), 1, &mut x) }, fmi2OK);
@@ -248,7 +203,7 @@ fn parameter_file_in_resources_sets_defaults_and_fmi_setters_win() {
         0.05,
         "a value set through FMI wins over the file"
     );
-    unsafe { fmi2FreeInstance(c) };
+    drop(car);
     for (text, needle) in [
         (
             "m_c = heavy\n",
@@ -262,11 +217,12 @@ fn parameter_file_in_resources_sets_defaults_and_fmi_setters_win() {
         ("[car]\n", "tables are not supported"),
     ] {
         std::fs::write(&file, text).unwrap();
-        let (c, log, _cb) = instantiate(Some(&dir));
-        assert!(c.is_null(), "{text} accepted");
+        let Err(log) = with_resources(&dir) else {
+            panic!("{text} accepted");
+        };
         let msgs = log.lock().unwrap();
         assert!(
-            msgs.iter().any(|m| m.contains(needle)),
+            msgs.iter().any(|(_, _, m)| m.contains(needle)),
             "{msgs:?} lacks {needle}"
         );
     }
