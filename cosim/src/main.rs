@@ -37,7 +37,7 @@ stop_signals!(SIGINT, SIGTERM, SIGHUP);
 /// (the step may hang) exits at once, with async-signal-safe calls only: one write(2) of
 /// its message, then _exit(2) with 128 + the signal. The CSV writers flush every second,
 /// so what they wrote until then stays.
-extern "C" fn on_stop_signal(signal: libc::c_int) {
+fn on_stop_signal(signal: libc::c_int) {
     if SIGNAL
         .compare_exchange(0, signal, Ordering::SeqCst, Ordering::SeqCst)
         .is_ok()
@@ -53,16 +53,24 @@ extern "C" fn on_stop_signal(signal: libc::c_int) {
     unsafe { libc::_exit(128 + signal) }
 }
 
-/// Routes the stop signals to [`on_stop_signal`] for a command that polls [`STOP`]; one
-/// the process was started ignoring (`nohup`, a background job) stays ignored.
+/// Routes the stop signals to [`on_stop_signal`] (signal-hook: sigaction, the handler
+/// chained) for a command that polls [`STOP`]; one the process was started ignoring
+/// (`nohup`, a background job) stays ignored.
 fn catch_stop_signals() {
     for &(signal, ..) in STOP_SIGNALS {
-        let handler = on_stop_signal as extern "C" fn(libc::c_int) as libc::sighandler_t;
-        // SAFETY: installing a handler that is async-signal-safe (see `on_stop_signal`).
-        if unsafe { libc::signal(signal, handler) } == libc::SIG_IGN {
-            // SAFETY: restoring the disposition found.
-            unsafe { libc::signal(signal, libc::SIG_IGN) };
+        // SAFETY: reading the current disposition into a zeroed sigaction.
+        let ignored = unsafe {
+            let mut old: libc::sigaction = std::mem::zeroed();
+            libc::sigaction(signal, std::ptr::null(), &mut old) == 0
+                && old.sa_sigaction == libc::SIG_IGN
+        };
+        if ignored {
+            continue;
         }
+        // SAFETY: the action is async-signal-safe (atomics, write(2), _exit(2): see
+        // `on_stop_signal`). A handler that cannot be installed leaves the default action,
+        // which also stops the run.
+        let _ = unsafe { signal_hook::low_level::register(signal, move || on_stop_signal(signal)) };
     }
 }
 
