@@ -7,6 +7,8 @@ pub use fmi_core::variables::{Causality, Initial, Variability};
 use quick_xml::Reader;
 use quick_xml::events::{BytesStart, Event};
 
+/// The types this master reads: the three the exporters write (`fmi_core::Kind`, parsed by
+/// the writers' names) and those other exporters may declare.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Kind {
     Real,
@@ -17,6 +19,16 @@ pub enum Kind {
     /// An FMI 3.0 type this master does not exchange (Float32, the other integer widths,
     /// Binary, Clock).
     Other,
+}
+
+impl From<fmi_core::Kind> for Kind {
+    fn from(k: fmi_core::Kind) -> Kind {
+        match k {
+            fmi_core::Kind::Real => Kind::Real,
+            fmi_core::Kind::Integer => Kind::Integer,
+            fmi_core::Kind::Boolean => Kind::Boolean,
+        }
+    }
 }
 
 /// One `Unit` of `UnitDefinitions`: its SI base-unit exponents (kg, m, s, A, K, mol, cd,
@@ -259,12 +271,12 @@ pub fn parse(xml: &str) -> Result<ModelDescription, String> {
             }
             tag @ (b"Real" | b"Integer" | b"Boolean" | b"String" | b"Enumeration") => {
                 if let Some(v) = current.as_mut() {
-                    v.kind = match tag {
-                        b"Real" => Kind::Real,
-                        b"Integer" => Kind::Integer,
-                        b"Boolean" => Kind::Boolean,
-                        b"String" => Kind::String,
-                        _ => Kind::Enumeration,
+                    // The three types the exporters write, by the writer's own names.
+                    let name = std::str::from_utf8(tag).unwrap_or_default();
+                    v.kind = match (name.parse::<fmi_core::Kind>(), tag) {
+                        (Ok(k), _) => k.into(),
+                        (Err(_), b"String") => Kind::String,
+                        (Err(_), _) => Kind::Enumeration,
                     };
                     v.start = attr(e, "start")?;
                     v.unit = attr(e, "unit")?;
@@ -286,10 +298,11 @@ fn is_annotation(tag: &[u8]) -> bool {
 /// The master's kind of an FMI 3.0 variable element, `None` for an element that is no
 /// variable.
 fn kind3(tag: &[u8]) -> Option<Kind> {
+    // The three types the exporters write, by the FMI 3.0 writer's own names.
+    if let Some(k) = std::str::from_utf8(tag).ok().and_then(fmi3::kind_of) {
+        return Some(k.into());
+    }
     Some(match tag {
-        b"Float64" => Kind::Real,
-        b"Int32" => Kind::Integer,
-        b"Boolean" => Kind::Boolean,
         b"String" => Kind::String,
         b"Enumeration" => Kind::Enumeration,
         b"Float32" | b"Int8" | b"UInt8" | b"Int16" | b"UInt16" | b"UInt32" | b"Int64"

@@ -310,6 +310,7 @@ parse_from_as_str!(
     [Constant, Fixed, Tunable, Discrete, Continuous]
 );
 parse_from_as_str!(Initial, [Exact, Approx, Calculated]);
+parse_from_as_str!(Kind, [Real, Integer, Boolean]);
 
 impl Kind {
     pub fn as_str(self) -> &'static str {

@@ -57,6 +57,14 @@ pub const fn index_of(kind: Kind, vr: u32) -> Option<u32> {
     }
 }
 
+/// The kind of an FMI 3.0 variable element of one of the types the layer writes (the
+/// inverse of [`Version::type_name`]), for an importer reading what this layer wrote.
+pub fn kind_of(type_name: &str) -> Option<Kind> {
+    [Kind::Real, Kind::Integer, Kind::Boolean]
+        .into_iter()
+        .find(|&k| <Fmi3 as Version>::type_name(k) == type_name)
+}
+
 /// FMI 3.0 as the engine sees it: its handle tags, its instantiation token, its value
 /// references and type names.
 pub struct Fmi3;
