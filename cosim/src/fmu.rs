@@ -338,9 +338,11 @@ pub enum Api {
 /// every instance, which holds the `Fmu`) and its functions.
 pub struct Fmu {
     pub path: PathBuf,
-    pub unzipped: Unzipped,
     pub api: Api,
+    /// Declared before `unzipped`: fields drop in order, so the library is closed before
+    /// its unpacked folder is removed.
     _lib: Library,
+    pub unzipped: Unzipped,
 }
 
 impl Fmu {

@@ -414,38 +414,44 @@ impl System {
     /// Every instance's parameters and calculated parameters as they are after
     /// initialisation, for `parameters.csv`: what a report needs of the models' constants
     /// (a tooth count, a ratio) without knowing the models.
-    fn parameter_values(&mut self) -> Result<Vec<(String, String, f64)>> {
+    fn parameter_values(&mut self) -> Vec<(String, String, f64)> {
         let mut rows = Vec::new();
         for inst in &mut self.instances {
             let md = inst.fmu.md().clone();
+            let fmi3 = md.fmi_version == "3.0";
             for v in md.variables.iter().filter(|v| {
                 matches!(
                     v.causality,
                     Causality::Parameter | Causality::CalculatedParameter
                 ) && !v.array
             }) {
+                let vr = [v.value_reference];
+                // Informational: a value the FMU will not give is left out, the run goes on.
                 let x = match v.kind {
                     Kind::Real => {
                         let mut x = [0.0];
-                        inst.get_real(&[v.value_reference], &mut x)?;
-                        x[0]
+                        inst.get_real(&vr, &mut x).ok().map(|()| x[0])
                     }
+                    // FMI 3.0's enumerations are Int64, which this master does not read.
+                    Kind::Enumeration if fmi3 => None,
                     Kind::Integer | Kind::Enumeration => {
                         let mut n = [0];
-                        inst.get_integer(&[v.value_reference], &mut n)?;
-                        f64::from(n[0])
+                        inst.get_integer(&vr, &mut n).ok().map(|()| f64::from(n[0]))
                     }
                     Kind::Boolean => {
                         let mut b = [false];
-                        inst.get_boolean(&[v.value_reference], &mut b)?;
-                        f64::from(u8::from(b[0]))
+                        inst.get_boolean(&vr, &mut b)
+                            .ok()
+                            .map(|()| f64::from(u8::from(b[0])))
                     }
-                    Kind::String | Kind::Other => continue,
+                    Kind::String | Kind::Other => None,
                 };
-                rows.push((inst.name.clone(), v.name.clone(), x));
+                if let Some(x) = x {
+                    rows.push((inst.name.clone(), v.name.clone(), x));
+                }
             }
         }
-        Ok(rows)
+        rows
     }
 
     fn refresh(&mut self, inst: usize) -> Result<()> {
@@ -552,7 +558,7 @@ impl System {
             wall: 0.0,
             in_fmus: 0.0,
             phases: Vec::new(),
-            parameters: self.parameter_values()?,
+            parameters: self.parameter_values(),
             outputs: Vec::new(),
         };
         let stop_time = self.scenario.simulation.stop_time;

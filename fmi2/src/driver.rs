@@ -38,6 +38,9 @@ pub fn guid<M: Model>() -> CString {
 pub struct Driver<M: Model> {
     pub c: fmi2Component,
     pub log: Box<Log>,
+    /// How much of the log [`Driver::expect_error`] has looked at: each call must find an
+    /// error logged since the previous one.
+    seen: std::cell::Cell<usize>,
     _callbacks: Box<fmi2CallbackFunctions>,
     model: PhantomData<M>,
 }
@@ -75,19 +78,18 @@ impl<M: Model> Driver<M> {
         Ok(Driver {
             c,
             log,
+            seen: std::cell::Cell::new(0),
             _callbacks: callbacks,
             model: PhantomData,
         })
     }
 
-    /// A Co-Simulation instance of `M`, instantiated.
+    /// A Co-Simulation instance of `M`, instantiated without resources (so that no file on
+    /// the machine changes its start values).
     pub fn new() -> Self {
-        Self::instantiate(
-            &guid::<M>(),
-            fmi2CoSimulation,
-            Some("file:///tmp/resources"),
-        )
-        .unwrap_or_else(|log| panic!("instantiation refused: {:?}", log.lock().map(|l| l.clone())))
+        Self::instantiate(&guid::<M>(), fmi2CoSimulation, None).unwrap_or_else(|log| {
+            panic!("instantiation refused: {:?}", log.lock().map(|l| l.clone()))
+        })
     }
 
     /// Instantiated, set up at 0, the integers `ints` set, initialised.
@@ -162,13 +164,20 @@ impl<M: Model> Driver<M> {
             .unwrap_or_default()
     }
 
-    /// `status` is `fmi2Error` and the last logged error mentions `needle`.
+    /// `status` is `fmi2Error`, and an error logged since the previous `expect_error` (by
+    /// the call that returned `status`, not an earlier one) mentions `needle`.
     pub fn expect_error(&self, status: fmi2Status, needle: &str) {
         assert_eq!(status, fmi2Error, "expected an error mentioning '{needle}'");
-        let e = self.last_error();
+        let log = self.log.lock().expect("log");
+        let new: Vec<&String> = log[self.seen.get().min(log.len())..]
+            .iter()
+            .filter(|(s, _, _)| *s == fmi2Error)
+            .map(|(_, _, m)| m)
+            .collect();
+        self.seen.set(log.len());
         assert!(
-            e.contains(needle),
-            "error message '{e}' does not mention '{needle}'"
+            new.iter().any(|m| m.contains(needle)),
+            "no error logged by this call mentions '{needle}': {new:?}"
         );
     }
 }

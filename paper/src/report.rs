@@ -166,7 +166,8 @@ impl Expected {
 struct Run {
     tables: Vec<Table>,
     phases: Vec<(String, f64)>,
-    parameters: BTreeMap<String, f64>,
+    /// `parameters.csv`, or why it cannot be read (only a row that needs it fails).
+    parameters: std::result::Result<BTreeMap<String, f64>, String>,
     end: f64,
 }
 
@@ -271,7 +272,11 @@ impl Run {
                 let dt = self.step(signal)?;
                 let f = match (teeth, rotation_of, order, lo, hi) {
                     (Some(teeth), Some(rot), None, None, None) => {
-                        let z = self.parameters.get(teeth).ok_or_else(|| {
+                        let params = self
+                            .parameters
+                            .as_ref()
+                            .map_err(|e| Error::Data(e.clone()))?;
+                        let z = params.get(teeth).ok_or_else(|| {
                             Error::Data(format!("parameters.csv has no '{teeth}'"))
                         })?;
                         z * mean(self.samples(rot, a, b)?.1) / (2.0 * PI)
@@ -295,6 +300,9 @@ impl Run {
 struct Row<'a> {
     q: &'a Quantity,
     value: Option<f64>,
+    /// Why a row of a phase the run has could not be measured (a run written before
+    /// `parameters.csv` existed has no tooth count).
+    unmeasured: Option<String>,
 }
 
 impl Row<'_> {
@@ -328,22 +336,28 @@ pub fn paper_cycle(dir: &Path, expected: &Expected, figures: &[PathBuf]) -> Resu
     let run = Run {
         tables,
         phases: phases(dir)?,
-        parameters: parameters(dir)?,
+        parameters: parameters(dir).map_err(|e| e.to_string()),
         end,
     };
     let mut rows = Vec::new();
     for q in &expected.quantity {
-        let value = match run.span(&q.window) {
-            Some(span) => {
+        let needs_parameters = matches!(q.measure, Measure::Line { teeth: Some(_), .. });
+        let (value, unmeasured) = match (run.span(&q.window), &run.parameters) {
+            (Some(_), Err(e)) if needs_parameters => (None, Some(e.clone())),
+            (Some(span), _) => {
                 let start = span.0 - q.window.after;
-                Some(
-                    run.measure(&q.measure, span, start)
-                        .map_err(|e| Error::Data(format!("'{}': {e}", q.name)))?,
-                )
+                let v = run
+                    .measure(&q.measure, span, start)
+                    .map_err(|e| Error::Data(format!("'{}': {e}", q.name)))?;
+                (Some(v), None)
             }
-            None => None,
+            (None, _) => (None, None),
         };
-        rows.push(Row { q, value });
+        rows.push(Row {
+            q,
+            value,
+            unmeasured,
+        });
     }
     let value_of = |name: &str| rows.iter().find(|r| r.q.name == name).and_then(|r| r.value);
 
@@ -364,11 +378,12 @@ pub fn paper_cycle(dir: &Path, expected: &Expected, figures: &[PathBuf]) -> Resu
         "| quantity | paper | ours | band | within | basis |\n|---|---|---|---|---|---|"
     );
     for r in &rows {
-        let (ours, ok) = match (r.value, r.ok()) {
-            (Some(v), Some(ok)) => (
+        let (ours, ok) = match (r.value, r.ok(), &r.unmeasured) {
+            (Some(v), Some(ok), _) => (
                 format!("{v:.1} {}", r.q.unit),
                 if ok { "yes" } else { "**no**" },
             ),
+            (_, _, Some(why)) => (format!("not measured: {why}"), "—"),
             _ => (
                 format!("not in this run (no phase '{}')", r.q.window.phase),
                 "—",
@@ -423,7 +438,10 @@ pub fn paper_cycle(dir: &Path, expected: &Expected, figures: &[PathBuf]) -> Resu
         measured.len(),
         measured.len() - predictions,
         if measured.len() < rows.len() {
-            format!(" {} not in this run.", rows.len() - measured.len())
+            format!(
+                " {} not in this run or not measured.",
+                rows.len() - measured.len()
+            )
         } else {
             String::new()
         }
@@ -468,9 +486,19 @@ fn mesh_section(md: &mut String, run: &Run, expected: &Expected) -> Result<()> {
     let (a, b) = span;
     let x = run.samples(signal, a, b)?.1;
     let dt = run.step(signal)?;
-    let z = run.parameters.get(teeth).copied().unwrap_or(f64::NAN);
+    let z = run
+        .parameters
+        .as_ref()
+        .ok()
+        .and_then(|p| p.get(teeth).copied())
+        .unwrap_or(f64::NAN);
     let f_mesh = z * mean(run.samples(rot, a, b)?.1) / (2.0 * PI);
-    let f1 = dominant_frequency(x, dt, 0.5 / (b - a).max(1.0), 0.45 / dt, 0.05);
+    // The supply frequency, searched where the table's frequency row of this phase looks.
+    let band = expected.quantity.iter().find_map(|o| match &o.measure {
+        Measure::Frequency { lo, hi, .. } if o.window.phase == q.window.phase => Some((*lo, *hi)),
+        _ => None,
+    });
+    let f1 = band.map_or(f64::NAN, |(lo, hi)| dominant_frequency(x, dt, lo, hi, 0.05));
     let ratio = peak_ratio(x, dt, f_mesh, tolerance);
     let sidebands =
         peak_ratio(x, dt, f_mesh - f1, tolerance).max(peak_ratio(x, dt, f_mesh + f1, tolerance));

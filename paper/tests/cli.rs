@@ -149,7 +149,19 @@ fn a_cycle_with_other_phases_reports_their_rows_as_not_in_this_run() {
     // The traction rows are measured (in the phase of that name), the others are not there.
     assert!(md.contains("| motor torque, traction plateau |"), "{md}");
     assert!(md.contains("not in this run (no phase 'braking')"), "{md}");
-    assert!(md.contains("not in this run."), "{md}");
+    assert!(md.contains("not in this run or not measured."), "{md}");
+}
+
+#[test]
+fn a_run_without_parameters_csv_reports_every_row_but_the_tooth_counted_one() {
+    let dir = tmp("no-parameters");
+    paper_cycle_run(&dir, 150.0, PAPER_PHASES);
+    std::fs::remove_file(dir.join("parameters.csv")).unwrap();
+    let (code, stderr) = paper_within(&["report", dir.to_str().unwrap()], 120);
+    assert_eq!(code, Some(0), "{stderr}");
+    let md = std::fs::read_to_string(dir.join("report.md")).unwrap();
+    assert!(md.contains("| not measured: cannot read"), "{md}");
+    assert!(md.contains("| motor torque, traction plateau |"), "{md}");
 }
 
 #[test]
