@@ -288,7 +288,11 @@ macro_rules! parse_from_as_str {
         }
         impl std::fmt::Display for $T {
             fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-                f.write_str(self.as_str())
+                // The match compiles only while the list names every variant, so a variant
+                // added to the enum cannot be left out of the parse.
+                match self {
+                    $($T::$v)|* => f.write_str(self.as_str()),
+                }
             }
         }
     };

@@ -255,12 +255,56 @@ fn scalars(function: &'static str, nvr: usize, n_values: usize) -> Result<(), Ca
     }
 }
 
-/// The value references of one call as the engine's indices of `kind` with their
-/// positions in the call, and the positions that name `time` (Float64 only).
+/// The engine's indices of one call: on the stack for the short lists a master passes at
+/// every step (no allocation in the stepping loop), on the heap beyond.
+enum Indices {
+    Stack([u32; STACK], usize),
+    Heap(Vec<u32>),
+}
+
+const STACK: usize = 16;
+
+impl Indices {
+    fn push(&mut self, i: u32) {
+        match self {
+            Indices::Stack(a, n) if *n < STACK => {
+                a[*n] = i;
+                *n += 1;
+            }
+            Indices::Stack(a, n) => {
+                let mut v = a[..*n].to_vec();
+                v.push(i);
+                *self = Indices::Heap(v);
+            }
+            Indices::Heap(v) => v.push(i),
+        }
+    }
+    fn as_slice(&self) -> &[u32] {
+        match self {
+            Indices::Stack(a, n) => &a[..*n],
+            Indices::Heap(v) => v,
+        }
+    }
+}
+
+/// The value references of one call as the engine's indices of `kind`, the positions in
+/// the call that name `time` (Float64 only), and, only when there are such, the call
+/// position of each index.
 struct Resolved {
-    indices: Vec<u32>,
-    positions: Vec<usize>,
+    indices: Indices,
     time: Vec<usize>,
+    positions: Vec<usize>,
+}
+
+impl Resolved {
+    /// The call position of the `k`-th index.
+    fn position(&self, k: usize) -> usize {
+        if self.time.is_empty() {
+            k
+        } else {
+            self.positions[k]
+        }
+    }
 }
 
 fn resolve<M: Model>(
@@ -274,19 +318,25 @@ fn resolve<M: Model>(
         Kind::Boolean => M::booleans(),
     };
     let mut r = Resolved {
-        indices: Vec::with_capacity(vrs.len()),
-        positions: Vec::with_capacity(vrs.len()),
+        indices: Indices::Stack([0; STACK], 0),
         time: Vec::new(),
+        positions: Vec::new(),
     };
     for (k, &vr) in vrs.iter().enumerate() {
         if kind == Kind::Real && vr == TIME_VR {
+            if r.time.is_empty() {
+                // Until now each index stood at its own position.
+                r.positions = (0..r.indices.as_slice().len()).collect();
+            }
             r.time.push(k);
             continue;
         }
         match index_of(kind, vr).filter(|&i| (i as usize) < table.len()) {
             Some(i) => {
                 r.indices.push(i);
-                r.positions.push(k);
+                if !r.time.is_empty() {
+                    r.positions.push(k);
+                }
             }
             None => {
                 return Err(CallError::UnknownVr {
@@ -328,8 +378,8 @@ pub unsafe fn get<M: Model, S: Copy + Finite, T>(
             inst.get(
                 f,
                 kind,
-                &r.indices,
-                |k, x| out[r.positions[k]] = convert(x),
+                r.indices.as_slice(),
+                |k, x| out[r.position(k)] = convert(x),
                 column,
             )?;
             for &k in &r.time {
@@ -373,8 +423,8 @@ pub unsafe fn set<M: Model, S: Copy, T: Copy>(
             inst.set(
                 f,
                 kind,
-                &r.indices,
-                |k| convert(vals[r.positions[k]]),
+                r.indices.as_slice(),
+                |k| convert(vals[r.position(k)]),
                 column,
             )
         })

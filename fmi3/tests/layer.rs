@@ -230,6 +230,19 @@ fn a_step_integrates_reads_time_and_reports_no_event() {
         let got = get_f64(c, &[vr(fmi_core::Kind::Real, R::x.vr()), fmi3::TIME_VR]).unwrap();
         // x = k·u·h = 2·1·0.25.
         assert_eq!(got, vec![0.5, 0.25]);
+        // time between two others keeps each value at its place; a long list (beyond the
+        // stack buffer) reads the same.
+        let k = vr(fmi_core::Kind::Real, R::k.vr());
+        let x = vr(fmi_core::Kind::Real, R::x.vr());
+        assert_eq!(
+            get_f64(c, &[x, fmi3::TIME_VR, k]).unwrap(),
+            vec![0.5, 0.25, 2.0]
+        );
+        let long: Vec<u32> = (0..40).map(|n| if n % 2 == 0 { x } else { k }).collect();
+        let want: Vec<f64> = (0..40)
+            .map(|n| if n % 2 == 0 { 0.5 } else { 2.0 })
+            .collect();
+        assert_eq!(get_f64(c, &long).unwrap(), want);
         let mut steps = 0;
         let v = vr(fmi_core::Kind::Integer, I::steps.vr());
         assert_eq!(
