@@ -19,6 +19,11 @@ pub enum Error {
     },
     #[error("scenario {path}: {message}")]
     Scenario { path: String, message: String },
+    #[error("sweep {path}: {message}")]
+    Sweep { path: String, message: String },
+    /// A sweep was asked to stop (a signal) between cases.
+    #[error("interrupted with {done} of {total} cases in the table")]
+    SweepInterrupted { done: usize, total: usize },
     /// A file or folder could not be created, read, written or locked.
     #[error("cannot {action} {}: {source}", path.display())]
     File {

@@ -189,6 +189,92 @@ fn convergence(scenario: &Path, out: &Path, variable: &str) -> Result<(), Error>
     Ok(())
 }
 
+/// What `cosim sweep` is asked to do besides running the pending cases locally.
+struct SweepArgs<'a> {
+    dir: Option<&'a Path>,
+    jobs: Option<usize>,
+    plan: bool,
+    run_case: Option<usize>,
+    no_run: bool,
+}
+
+/// `cosim sweep SWEEP.toml --output-dir DIR [--jobs N]`, and the parts a distributed
+/// runner calls: `--plan` (the table's columns and the cases not in it yet, as JSON),
+/// `--run-case K` (one case, its row on standard output), `--no-run` (the table's
+/// Parquet file from its journal).
+fn sweep(path: &Path, args: &SweepArgs) -> Result<(), Error> {
+    use cosim::sweep::{Sweep, Table};
+    catch_stop_signals();
+    let sweep = Sweep::load(path)?;
+    let usage = |message: &str| Error::Sweep {
+        path: path.display().to_string(),
+        message: message.to_string(),
+    };
+    if let Some(k) = args.run_case {
+        if k >= sweep.cases.len() {
+            return Err(usage(&format!(
+                "--run-case {k}: the sweep has cases 0 to {}",
+                sweep.cases.len() - 1
+            )));
+        }
+        let record = match (sweep.record, args.dir) {
+            (true, Some(d)) => Some(d.join(cosim::sweep::CASES_DIR).join(k.to_string())),
+            (true, None) => return Err(usage("the sweep keeps recordings: give --output-dir")),
+            (false, _) => None,
+        };
+        let row = cosim::sweep::run_case(&sweep, k, record.as_deref(), &STOP)?;
+        out!("{}", row.line(&sweep));
+        return Ok(());
+    }
+    let dir = args
+        .dir
+        .ok_or_else(|| usage("--output-dir is needed (but with --run-case)"))?;
+    if args.plan || args.no_run {
+        let _held = cosim::output::OutputDir::lock(dir)?;
+        let table = Table::open(&sweep, dir)?;
+        if args.plan {
+            let plan = serde_json::json!({
+                "columns": sweep.columns(),
+                "cases": sweep.cases.len(),
+                "pending": table.pending(&sweep),
+                "record": sweep.record,
+            });
+            out!("{plan}\n");
+        } else {
+            let parquet = table.write_parquet(&sweep, dir)?;
+            out!(
+                "{} of {} cases in the table\n",
+                table.done.len(),
+                sweep.cases.len()
+            );
+            out!(
+                "wrote {}\nwrote {}\n",
+                dir.join(cosim::sweep::CASES_CSV).display(),
+                parquet.display()
+            );
+        }
+        return Ok(());
+    }
+    let jobs = args.jobs.unwrap_or_else(|| {
+        std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get)
+    });
+    let s = cosim::sweep::run_local(&sweep, dir, jobs, &STOP)?;
+    out!(
+        "{} cases: {} run now ({} failed), {} already in the table; {:.1} s wall on {} jobs: {:.1} cases per minute\n",
+        sweep.cases.len(),
+        s.ran,
+        s.failed,
+        s.skipped,
+        s.wall,
+        s.jobs,
+        s.ran as f64 / s.wall.max(1e-9) * 60.0
+    );
+    for p in &s.outputs {
+        out!("wrote {}\n", p.display());
+    }
+    Ok(())
+}
+
 fn ssp(scenario: &Path, out: &Path) -> Result<(), Error> {
     let s = Scenario::load(scenario)?;
     let mut mds = std::collections::BTreeMap::new();
@@ -242,6 +328,25 @@ enum Command {
     },
     /// Writes the scenario's coupled system as an SSP file with the FMUs inside.
     Ssp { scenario: PathBuf, out: PathBuf },
+    /// Runs a study: the cases of a sweep file, their metrics into DIR/cases.csv and
+    /// DIR/cases.parquet (a rerun resumes).
+    Sweep {
+        sweep: PathBuf,
+        #[arg(long)]
+        output_dir: Option<PathBuf>,
+        /// Cases run at once, one per thread (default: the cores).
+        #[arg(long, value_parser = clap::value_parser!(u64).range(1..=1024))]
+        jobs: Option<u64>,
+        /// Prints the table's columns and the cases not in DIR's table yet (JSON), runs nothing.
+        #[arg(long, conflicts_with_all = ["jobs", "run_case", "no_run"])]
+        plan: bool,
+        /// Runs case K alone and prints its row of the table (for a distributed runner).
+        #[arg(long, value_name = "K", conflicts_with_all = ["jobs", "no_run"])]
+        run_case: Option<usize>,
+        /// Writes DIR/cases.parquet from DIR/cases.csv, runs nothing.
+        #[arg(long, conflicts_with = "jobs")]
+        no_run: bool,
+    },
 }
 
 fn main() -> ExitCode {
@@ -263,6 +368,23 @@ fn main() -> ExitCode {
             variable,
         } => convergence(scenario, output_dir, variable),
         Command::Ssp { scenario, out } => ssp(scenario, out),
+        Command::Sweep {
+            sweep: path,
+            output_dir,
+            jobs,
+            plan,
+            run_case,
+            no_run,
+        } => sweep(
+            path,
+            &SweepArgs {
+                dir: output_dir.as_deref(),
+                jobs: jobs.map(|j| j as usize),
+                plan: *plan,
+                run_case: *run_case,
+                no_run: *no_run,
+            },
+        ),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

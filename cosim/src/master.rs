@@ -14,6 +14,7 @@ use crate::error::{Error, Result};
 use crate::fmu::Fmu;
 use crate::instance::Instance;
 use crate::md::{Causality, Kind};
+use crate::metrics::{MetricSpec, Metrics};
 use crate::output::OutputDir;
 use crate::scenario::{Algorithm, Condition, Scenario, split_ref};
 use std::collections::BTreeMap;
@@ -119,7 +120,20 @@ pub struct Summary {
     /// Every instance's parameter and calculated-parameter values after initialisation
     /// (instance, variable, value; booleans as 0 or 1).
     pub parameters: Vec<(String, String, f64)>,
+    /// Each metric asked for and its value ([`Observe::metrics`]).
+    pub metrics: Vec<(String, Option<f64>)>,
     pub outputs: Vec<PathBuf>,
+}
+
+/// What a run writes and computes beside stepping.
+pub struct Observe<'a> {
+    /// The output folder of the recordings, `phases.csv`, `run.csv`, `parameters.csv` and
+    /// `fmu.log`; without one nothing is written (the FMUs' last messages stay in memory).
+    pub out: Option<&'a Path>,
+    /// Metrics computed as the run goes ([`crate::metrics`]).
+    pub metrics: &'a [MetricSpec],
+    /// The progress line on a terminal.
+    pub progress: bool,
 }
 
 impl Summary {
@@ -470,6 +484,16 @@ impl System {
     /// killed outright leaves each recording under its temporary name
     /// ([`OutputDir::partial`]), whole rows up to about a second before the end.
     pub fn run(&mut self, sp: &str, out_dir: &Path, stop: &AtomicBool) -> Result<Summary> {
+        let observe = Observe {
+            out: Some(out_dir),
+            metrics: &[],
+            progress: true,
+        };
+        self.run_with(sp, &observe, stop)
+    }
+
+    /// [`System::run`] with the outputs and metrics `observe` asks for.
+    pub fn run_with(&mut self, sp: &str, observe: &Observe, stop: &AtomicBool) -> Result<Summary> {
         self.scenario.check().map_err(|m| scenario_err(sp, m))?;
         let h = self.scenario.simulation.step;
         let mut plans = Vec::new();
@@ -512,18 +536,36 @@ impl System {
             }
             phases.push((p, until, sets));
         }
+        let mut metric_slots = BTreeMap::new();
+        for spec in observe.metrics {
+            for v in spec.variables().map_err(|m| scenario_err(sp, m))? {
+                let var = self.resolve(sp, &v, &[])?;
+                metric_slots.insert(v, self.read(var));
+            }
+        }
+        let phase_names: Vec<String> = phases.iter().map(|(p, ..)| p.name.clone()).collect();
+        let mut metrics = Metrics::new(observe.metrics, &phase_names, |v| {
+            metric_slots
+                .get(v)
+                .copied()
+                .ok_or_else(|| format!("metric variable '{v}' not resolved"))
+        })
+        .map_err(|m| scenario_err(sp, m))?;
         for i in 0..self.instances.len() {
             self.refresh(i)?;
         }
-        let out = OutputDir::lock(out_dir)?;
+        let out = observe.out.map(OutputDir::lock).transpose()?;
         // This run's FMU messages (an earlier run's log is replaced).
-        let log = out.path(crate::output::LOG);
-        let _ = std::fs::remove_file(&log);
-        for inst in &mut self.instances {
-            inst.log_to(&log);
+        let log = out.as_ref().map(|o| o.path(crate::output::LOG));
+        if let Some(log) = &log {
+            let _ = std::fs::remove_file(log);
+            for inst in &mut self.instances {
+                inst.log_to(log);
+            }
         }
         let mut recorders: Vec<Recorder> = Vec::new();
         for (r, slots, fetch) in plans {
+            let Some(out) = &out else { break };
             let columns: Vec<String> = std::iter::once("time".to_string())
                 .chain(r.variables.iter().map(|v| v.trim().to_string()))
                 .collect();
@@ -559,11 +601,12 @@ impl System {
             in_fmus: 0.0,
             phases: Vec::new(),
             parameters: self.parameter_values(),
+            metrics: Vec::new(),
             outputs: Vec::new(),
         };
         let stop_time = self.scenario.simulation.stop_time;
         let mut step: u64 = 0;
-        let mut progress = Progress::new();
+        let mut progress = Progress::new(observe.progress);
         let mut phase = 0usize;
         let mut phase_start = 0.0;
         let result = (|| -> Result<()> {
@@ -577,6 +620,8 @@ impl System {
                 let time = jacobi || sampler.next();
                 let t0 = if time { ticks() } else { 0 };
                 let t = step as f64 * h;
+                let holding = [(phase, phase_start)];
+                metrics.observe(t, &holding[..phases.len().min(1)], &self.cache);
                 if let Some((p, until, _)) = phases.get(phase) {
                     let elapsed = t - phase_start;
                     let done = match (p.duration, until) {
@@ -606,6 +651,7 @@ impl System {
                                 let sets = sets.clone();
                                 self.apply(&sets)?;
                                 summary.phases.push((p.name.clone(), t));
+                                metrics.observe(t, &[(phase, t)], &self.cache);
                             }
                             None => break,
                         }
@@ -638,7 +684,9 @@ impl System {
         let looped = started.elapsed().as_secs_f64();
         progress.finish();
         let mut written = Ok(());
+        summary.metrics = metrics.values();
         for r in &mut recorders {
+            let Some(out) = &out else { break };
             // Kept after a failed write too: the writer cut the file back to a whole row.
             let finished = r.file.finish();
             let committed = out.commit(&r.name).map(|path| summary.outputs.push(path));
@@ -653,8 +701,11 @@ impl System {
         } else {
             0.0
         };
-        let described = summary.describe(&out);
-        if std::fs::metadata(&log).is_ok_and(|m| m.len() > 0) {
+        let described = match &out {
+            Some(out) => summary.describe(out),
+            None => Ok(()),
+        };
+        if let Some(log) = log.filter(|l| std::fs::metadata(l).is_ok_and(|m| m.len() > 0)) {
             summary.outputs.push(log);
         }
         result?;
@@ -836,8 +887,9 @@ struct Progress {
 }
 
 impl Progress {
-    fn new() -> Progress {
-        let tty = std::io::IsTerminal::is_terminal(&std::io::stderr());
+    /// A progress line if `wanted` and standard error is a terminal.
+    fn new(wanted: bool) -> Progress {
+        let tty = wanted && std::io::IsTerminal::is_terminal(&std::io::stderr());
         Progress {
             tty,
             last: std::time::Instant::now(),

@@ -131,17 +131,28 @@ impl Scenario {
     pub fn set_parameter(&mut self, assignment: &str) -> std::result::Result<(), String> {
         let bad = || format!("--set '{assignment}' is not instance.parameter=value");
         let (target, value) = assignment.split_once('=').ok_or_else(bad)?;
-        let (instance, name) = split_ref(target).ok_or_else(bad)?;
         let value: toml::Value = format!("x = {}", value.trim())
             .parse::<toml::Table>()
             .ok()
             .and_then(|mut t| t.remove("x"))
             .ok_or_else(|| format!("--set '{assignment}': '{}' is not a value", value.trim()))?;
+        self.set_value(target, value)
+            .map_err(|m| format!("--set '{assignment}': {m}"))
+    }
+
+    /// Replaces or adds the parameter `instance.parameter` of an instance.
+    pub fn set_value(
+        &mut self,
+        target: &str,
+        value: toml::Value,
+    ) -> std::result::Result<(), String> {
+        let (instance, name) =
+            split_ref(target).ok_or_else(|| format!("'{target}' is not instance.parameter"))?;
         let spec = self
             .instances
             .iter_mut()
             .find(|i| i.name == instance)
-            .ok_or_else(|| format!("--set '{assignment}': unknown instance '{instance}'"))?;
+            .ok_or_else(|| format!("unknown instance '{instance}'"))?;
         spec.parameters.insert(name.trim().to_string(), value);
         Ok(())
     }

@@ -1,0 +1,685 @@
+//! Studies (`cosim sweep`): the metric vocabulary against closed forms on synthetic
+//! recordings, a sweep against separate `cosim simulate` runs bit for bit, resuming after a
+//! kill, a failing case, a stop signal, and bad sweep files.
+
+// Each test crate uses a part of the shared helpers.
+#[allow(dead_code)]
+mod common;
+use common::*;
+use cosim::metrics::{MetricSpec, Metrics};
+use std::path::Path;
+use std::process::{Command, Output};
+
+fn specs(toml_text: &str) -> Vec<MetricSpec> {
+    #[derive(serde::Deserialize)]
+    struct File {
+        metrics: Vec<MetricSpec>,
+    }
+    toml::from_str::<File>(toml_text).unwrap().metrics
+}
+
+fn value(values: &[(String, Option<f64>)], name: &str) -> Option<f64> {
+    values.iter().find(|(n, _)| n == name).unwrap().1
+}
+
+#[test]
+fn metrics_of_synthetic_signals_match_their_closed_forms() {
+    // x = 2 + 3 sin(2π 50 t) + 0.4 sin(2π 250 t + 0.3) at f = 50 Hz, a ramp r = t and s = −t,
+    // sampled every 0.1 ms for 1 s; phase "a" from 0, "b" from 0.6 s.
+    let h = 1e-4;
+    let (a1, a5, dc) = (3.0, 0.4, 2.0);
+    let rows = (0..=10_000).map(|k| {
+        let t = k as f64 * h;
+        let w = std::f64::consts::TAU * 50.0 * t;
+        vec![
+            t,
+            dc + a1 * w.sin() + a5 * (5.0 * w + 0.3).sin(),
+            50.0,
+            t,
+            -t,
+        ]
+    });
+    let columns: Vec<String> = ["time", "m.x", "m.f", "m.r", "m.s"]
+        .map(String::from)
+        .into();
+    let phases = vec![("a".to_string(), 0.0), ("b".to_string(), 0.6)];
+    let m = specs(
+        r#"
+        [[metrics]]
+        name = "mean"
+        mean = "m.x"
+        phase = "a"
+        from = 0.1
+        to = 0.5
+        [[metrics]]
+        name = "rms"
+        rms = "m.x"
+        phase = "a"
+        from = 0.1
+        to = 0.5
+        [[metrics]]
+        name = "std"
+        std = "m.x"
+        phase = "a"
+        from = 0.1
+        to = 0.5
+        [[metrics]]
+        name = "h5"
+        harmonic = "m.x"
+        order = 5
+        frequency = "m.f"
+        phase = "a"
+        from = 0.1
+        to = 0.5
+        [[metrics]]
+        name = "h3"
+        harmonic = "m.x"
+        order = 3
+        frequency = "m.f"
+        phase = "a"
+        from = 0.1
+        to = 0.5
+        [[metrics]]
+        name = "integral"
+        integral = "m.r"
+        [[metrics]]
+        name = "first_at_start"
+        first = "m.r >= 0.25"
+        phase = "b"
+        [[metrics]]
+        name = "first"
+        first = "m.r >= 0.75"
+        phase = "b"
+        [[metrics]]
+        name = "never"
+        first = "m.r > 2"
+        [[metrics]]
+        name = "final_a"
+        final = "m.r"
+        phase = "a"
+        [[metrics]]
+        name = "min_b"
+        min = "m.s"
+        phase = "b"
+        [[metrics]]
+        name = "max_abs"
+        max = ["m.r", "m.s"]
+        abs = true
+        phase = "b"
+        [[metrics]]
+        name = "max_to"
+        max = "m.r"
+        phase = "a"
+        to = 0.3
+        [[metrics]]
+        name = "empty"
+        mean = "m.r"
+        phase = "b"
+        from = 0.5
+    "#,
+    );
+    let v = Metrics::from_recording(&m, &phases, &columns, rows).unwrap();
+    let close = |name: &str, want: f64, tol: f64| {
+        let got = value(&v, name).unwrap_or(f64::NAN);
+        assert!((got - want).abs() <= tol, "{name}: {got} against {want}");
+    };
+    // 20 whole periods (and one sample more) of the 50 Hz wave: mean, RMS and standard
+    // deviation of the sum of a constant and two sines, the 5th harmonic's ratio, no 3rd.
+    close("mean", dc, 2e-4);
+    close(
+        "rms",
+        (dc * dc + a1 * a1 / 2.0 + a5 * a5 / 2.0).sqrt(),
+        1e-3,
+    );
+    close("std", (a1 * a1 / 2.0 + a5 * a5 / 2.0).sqrt(), 1e-3);
+    close("h5", a5 / a1, 1e-3);
+    close("h3", 0.0, 1e-3);
+    // ∫0^1 t dt by the trapezoidal rule, exact for a ramp.
+    close("integral", 0.5, 1e-12);
+    close("first_at_start", 0.0, 0.0);
+    close("first", 0.75 - 0.6, 1.5 * h);
+    assert_eq!(value(&v, "never"), None);
+    // The instant of the change belongs to the phase that ends there.
+    close("final_a", 0.6, 1e-12);
+    close("min_b", -1.0, 1e-12);
+    close("max_abs", 1.0, 1e-12);
+    close("max_to", 0.3, 1e-12);
+    assert_eq!(value(&v, "empty"), None, "a window after the phase's end");
+}
+
+#[test]
+fn bad_metrics_are_refused_naming_the_culprit() {
+    for (text, needle) in [
+        (
+            "name = \"a\"\nmean = \"m.x\"\nmax = \"m.x\"",
+            "more than one kind",
+        ),
+        ("name = \"a\"", "needs one of final"),
+        (
+            "name = \"a\"\nmean = [\"m.x\", \"m.y\"]",
+            "takes one variable",
+        ),
+        (
+            "name = \"a\"\nharmonic = \"m.x\"\norder = 5",
+            "needs a frequency",
+        ),
+        (
+            "name = \"a\"\nharmonic = \"m.x\"\nfrequency = \"m.f\"",
+            "order from 2",
+        ),
+        (
+            "name = \"a\"\nfirst = \"m.x >= 1\"\nabs = true",
+            "abs applies",
+        ),
+        ("name = \"a\"\nmean = \"m.x\"\nfrom = -1.0", "from = -1"),
+        (
+            "name = \"a\"\nmean = \"m.x\"\nfrom = 2.0\nto = 1.0",
+            "to = 1",
+        ),
+        ("name = \"a\"\nfirst = \"m.x = 1\"", "needs one of >="),
+        (
+            "name = \"a\"\nmean = \"m.x\"\nphase = \"c\"",
+            "no phase 'c'",
+        ),
+    ] {
+        let m = specs(&format!("[[metrics]]\n{text}\n"));
+        let err = Metrics::new(&m, &["a".into()], |_| Ok(0))
+            .err()
+            .unwrap_or_else(|| panic!("{text} accepted"));
+        assert!(err.contains(needle), "{text}: {err}");
+        assert!(err.starts_with("metric 'a'"), "{err}");
+    }
+}
+
+/// A scenario of the coupled system: one phase "run" of `stop` s from rest at 153 rad/s,
+/// recording the metrics' variables at every step into `m.csv`.
+fn study_scenario(dir: &Path, stop: f64) -> std::path::PathBuf {
+    let set: String = (1..=4)
+        .map(|k| format!("\"motor{k}.omega_ref\" = 153.0\n"))
+        .collect();
+    let body = format!(
+        "[simulation]\nstep = 1e-4\nstop_time = {stop}\n[[phases]]\nname = \"run\"\nduration = {stop}\n[phases.set]\n{set}\
+         [[record]]\nfile = \"m.csv\"\ninterval = 1e-4\nvariables = [\"car.v\", \"motor1.T_e\", \"motor1.i_s_a\", \"motor1.f_s\", \"motor1.P_dc\", \"car.mu_x1\", \"car.mu_x2\"]\n"
+    );
+    scenario(dir, &body, &coupling())
+}
+
+const STUDY_METRICS: &str = r#"
+[[metrics]]
+name = "v_end"
+final = "car.v"
+[[metrics]]
+name = "i_peak"
+max = "motor1.i_s_a"
+abs = true
+[[metrics]]
+name = "ripple"
+std = "motor1.T_e"
+from = 0.5
+[[metrics]]
+name = "E_dc"
+integral = "motor1.P_dc"
+[[metrics]]
+name = "t_move"
+first = "car.v >= 0.3"
+[[metrics]]
+name = "mu_max"
+max = ["car.mu_x1", "car.mu_x2"]
+phase = "run"
+[[metrics]]
+name = "h5"
+harmonic = "motor1.i_s_a"
+order = 5
+frequency = "motor1.f_s"
+from = 0.5
+[[metrics]]
+name = "i_rms"
+rms = "motor1.i_s_a"
+from = 0.5
+"#;
+
+fn four(parameter: &str) -> String {
+    (1..=4)
+        .map(|k| format!("\"motor{k}.{parameter}\""))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+fn sweep_file(dir: &Path, scenario: &Path, axes: &str, extra: &str) -> std::path::PathBuf {
+    let p = dir.join("sweep.toml");
+    std::fs::write(
+        &p,
+        format!(
+            "scenario = \"{}\"\n{extra}\n{axes}\n{STUDY_METRICS}",
+            scenario.display()
+        ),
+    )
+    .unwrap();
+    p
+}
+
+fn cosim(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_cosim"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn ok(out: &Output) -> String {
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+/// The rows of a `cases.csv` by case: its fields.
+fn table(dir: &Path) -> std::collections::BTreeMap<usize, Vec<String>> {
+    let mut r = csv::Reader::from_path(dir.join("cases.csv")).unwrap();
+    r.records()
+        .map(|r| {
+            let f: Vec<String> = r.unwrap().iter().map(String::from).collect();
+            (f[0].parse().unwrap(), f)
+        })
+        .collect()
+}
+
+#[test]
+fn a_sweep_gives_the_metrics_of_separate_runs_bit_for_bit() {
+    let dir = tmp("sweep-vs-simulate");
+    let s = study_scenario(&dir, 1.0);
+    let axes = format!(
+        "[[axes]]\nname = \"T_band\"\nset = [{}]\nvalues = [100.0, 150.0, 200.0]\n\
+         [[axes]]\nname = \"psi_band\"\nset = [{}]\nvalues = [0.01, 0.02]\n",
+        four("T_band"),
+        four("psi_band")
+    );
+    let sweep = sweep_file(&dir, &s, &axes, "");
+    let out = dir.join("out");
+    let text = ok(&cosim(&[
+        "sweep",
+        sweep.to_str().unwrap(),
+        "--output-dir",
+        out.to_str().unwrap(),
+        "--jobs",
+        "2",
+    ]));
+    assert!(text.contains("6 cases: 6 run now (0 failed)"), "{text}");
+    assert!(!out.join("cases").exists(), "no recordings were asked for");
+    let rows = table(&out);
+    assert_eq!(rows.len(), 6);
+    let m = specs(STUDY_METRICS);
+    for (case, (t_band, psi_band)) in [100.0, 150.0, 200.0]
+        .into_iter()
+        .flat_map(|t| [(t, 0.01), (t, 0.02)])
+        .enumerate()
+    {
+        let run = dir.join(format!("run{case}"));
+        let mut args = vec![
+            "simulate".to_string(),
+            s.display().to_string(),
+            "--output-dir".into(),
+            run.display().to_string(),
+        ];
+        for k in 1..=4 {
+            args.push("--set".into());
+            args.push(format!("motor{k}.T_band={t_band:?}"));
+            args.push("--set".into());
+            args.push(format!("motor{k}.psi_band={psi_band:?}"));
+        }
+        ok(&Command::new(env!("CARGO_BIN_EXE_cosim"))
+            .args(&args)
+            .output()
+            .unwrap());
+        let (columns, samples) = csv(&run.join("m.csv"));
+        let starts = csv_phases(&run.join("phases.csv"));
+        let want = Metrics::from_recording(&m, &starts, &columns, samples.into_iter()).unwrap();
+        let row = &rows[&case];
+        assert_eq!(row[1], format!("{t_band:?}"));
+        assert_eq!(row[2], format!("{psi_band:?}"));
+        for (k, (name, x)) in want.iter().enumerate() {
+            let x = x.map(|x| format!("{x:?}")).unwrap_or_default();
+            assert_eq!(row[3 + k], x, "case {case}, {name}");
+        }
+        assert_eq!(row[3 + want.len()], "ok");
+    }
+    // The Parquet file holds the same table, by case (read back by the Python tests too).
+    let parquet = std::fs::read(out.join("cases.parquet")).unwrap();
+    assert_eq!(&parquet[..4], b"PAR1");
+    // One case alone prints its row (all but the wall time) as the table has it.
+    let line = ok(&cosim(&[
+        "sweep",
+        sweep.to_str().unwrap(),
+        "--run-case",
+        "3",
+    ]));
+    let fields: Vec<&str> = line.trim_end().split(',').collect();
+    let row = &rows[&3];
+    assert_eq!(fields[..fields.len() - 1], row[..row.len() - 1]);
+}
+
+/// `phases.csv`: names and start times.
+fn csv_phases(path: &Path) -> Vec<(String, f64)> {
+    let mut r = csv::Reader::from_path(path).unwrap();
+    r.records()
+        .map(|r| {
+            let r = r.unwrap();
+            (r[0].to_string(), r[1].parse().unwrap())
+        })
+        .collect()
+}
+
+#[test]
+fn a_killed_sweep_resumes_without_recomputing_and_a_failing_case_is_a_row() {
+    let dir = tmp("sweep-resume");
+    let s = study_scenario(&dir, 2.0);
+    // T_band = -1 is refused by the FMU: that case fails, the others run.
+    let axes = format!(
+        "[[axes]]\nname = \"T_band\"\nset = [{}]\nvalues = [100.0, -1.0, 150.0, 200.0, 250.0, 300.0]\n",
+        four("T_band")
+    );
+    let sweep = sweep_file(&dir, &s, &axes, "");
+    let out = dir.join("out");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_cosim"))
+        .args([
+            "sweep",
+            sweep.to_str().unwrap(),
+            "--jobs",
+            "1",
+            "--output-dir",
+        ])
+        .arg(&out)
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let start = std::time::Instant::now();
+    while std::fs::read_to_string(out.join("cases.csv")).map_or(0, |t| t.lines().count()) < 3 {
+        assert!(start.elapsed().as_secs() < 60, "no rows");
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    child.kill().unwrap();
+    child.wait().unwrap();
+    let before = std::fs::read_to_string(out.join("cases.csv")).unwrap();
+    let kept = table(&out);
+    assert!(kept.len() >= 2 && kept.len() < 6, "{before}");
+    // A row cut by the kill (no newline) is dropped on resuming.
+    let mut f = std::fs::OpenOptions::new()
+        .append(true)
+        .open(out.join("cases.csv"))
+        .unwrap();
+    std::io::Write::write_all(&mut f, b"5,300.0,27.1").unwrap();
+    drop(f);
+    let text = ok(&cosim(&[
+        "sweep",
+        sweep.to_str().unwrap(),
+        "--output-dir",
+        out.to_str().unwrap(),
+    ]));
+    assert!(
+        text.contains(&format!("{} already in the table", kept.len())),
+        "{text}"
+    );
+    let after = std::fs::read_to_string(out.join("cases.csv")).unwrap();
+    assert!(
+        after.starts_with(&before),
+        "rows of the killed run were rewritten"
+    );
+    let rows = table(&out);
+    assert_eq!(rows.len(), 6);
+    assert_eq!(after.lines().count(), 7, "each case once: {after}");
+    for (k, row) in &rows {
+        let n = row.len();
+        if *k == 1 {
+            assert_eq!(row[n - 3], "failed");
+            assert!(row[n - 2].contains("T_band"), "{}", row[n - 2]);
+            assert!(row[2..n - 3].iter().all(String::is_empty));
+        } else {
+            assert_eq!(row[n - 3], "ok", "case {k}: {row:?}");
+        }
+    }
+    // Nothing left to run: the table is kept as it is.
+    let again = ok(&cosim(&[
+        "sweep",
+        sweep.to_str().unwrap(),
+        "--output-dir",
+        out.to_str().unwrap(),
+    ]));
+    assert!(again.contains("0 run now"), "{again}");
+    assert_eq!(
+        std::fs::read_to_string(out.join("cases.csv")).unwrap(),
+        after
+    );
+    // The plan of a distributed runner: nothing pending.
+    let plan = ok(&cosim(&[
+        "sweep",
+        sweep.to_str().unwrap(),
+        "--output-dir",
+        out.to_str().unwrap(),
+        "--plan",
+    ]));
+    let plan: serde_json::Value = serde_json::from_str(&plan).unwrap();
+    assert_eq!(plan["cases"], 6);
+    assert_eq!(plan["pending"], serde_json::json!([]));
+    // Another sweep into the same folder is refused: its cases have other values.
+    let other = sweep_file(&dir, &s, &axes.replace("250.0", "260.0"), "");
+    let e = cosim(&[
+        "sweep",
+        other.to_str().unwrap(),
+        "--output-dir",
+        out.to_str().unwrap(),
+    ]);
+    let stderr = String::from_utf8_lossy(&e.stderr);
+    assert!(!e.status.success());
+    assert!(
+        stderr.contains("case 4 was run with T_band = 250.0"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn a_stop_signal_ends_a_sweep_with_one_line_and_the_table_written() {
+    let dir = tmp("sweep-signal");
+    let s = study_scenario(&dir, 5.0);
+    let axes = format!(
+        "[[axes]]\nname = \"T_band\"\nset = [{}]\nvalues = [100.0, 125.0, 150.0, 175.0, 200.0, 225.0]\n",
+        four("T_band")
+    );
+    let sweep = sweep_file(&dir, &s, &axes, "");
+    let out = dir.join("out");
+    let child = Command::new(env!("CARGO_BIN_EXE_cosim"))
+        .args([
+            "sweep",
+            sweep.to_str().unwrap(),
+            "--jobs",
+            "2",
+            "--output-dir",
+        ])
+        .arg(&out)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let start = std::time::Instant::now();
+    while std::fs::read_to_string(out.join("cases.csv")).map_or(0, |t| t.lines().count()) < 2 {
+        assert!(start.elapsed().as_secs() < 60, "no rows");
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    // SAFETY: a signal to our child.
+    unsafe { libc::kill(child.id() as i32, libc::SIGTERM) };
+    let o = child.wait_with_output().unwrap();
+    assert!(!o.status.success());
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    let last = stderr.lines().last().unwrap_or_default();
+    assert!(
+        last.starts_with("cosim: interrupted with ")
+            && last.ends_with("cases in the table (SIGTERM)"),
+        "{stderr}"
+    );
+    let rows = table(&out);
+    assert!(!rows.is_empty() && rows.len() < 6);
+    assert!(
+        rows.values().all(|r| r[r.len() - 3] == "ok"),
+        "an interrupted case was recorded"
+    );
+    assert!(out.join("cases.parquet").exists());
+    assert!(!out.join(".cosim.lock").exists());
+}
+
+#[test]
+fn bad_sweep_files_get_one_line_naming_the_culprit() {
+    let dir = tmp("sweep-bad");
+    let s = study_scenario(&dir, 1.0);
+    let t = four("T_band");
+    let omega = four("omega_ref");
+    for (axes, extra, needle) in [
+        (
+            "[[axes]]\nname = \"x\"\nset = [\"motor1.T_bnd\"]\nvalues = [1.0]".to_string(),
+            "",
+            "'motor1' has no variable 'T_bnd'",
+        ),
+        (
+            format!("[[axes]]\nname = \"x\"\nset = [{t}]\nrange = [1.0, 2.0]"),
+            "",
+            "a range needs sampling.method",
+        ),
+        (
+            format!(
+                "[[axes]]\nname = \"x\"\nset = [{t}]\nrange = [2.0, 1.0]\n[sampling]\nmethod = \"lhs\"\nsamples = 4"
+            ),
+            "",
+            "low < high",
+        ),
+        (
+            format!("[[axes]]\nname = \"x\"\nset = [{t}]\nvalues = [1.0]\nrange = [1.0, 2.0]"),
+            "",
+            "either values (grid) or range",
+        ),
+        (
+            format!("[[axes]]\nname = \"x\"\nset = [{t}]\nvalues = [true]"),
+            "",
+            "value true does not fit 'motor1.T_band'",
+        ),
+        (
+            "[[axes]]\nname = \"x\"\nset = [\"car.adhesion\"]\nrange = [0.0, 1.0]\n[sampling]\nmethod = \"random\"\nsamples = 3"
+                .to_string(),
+            "",
+            "a range samples Reals",
+        ),
+        (
+            format!("[[axes]]\nname = \"x\"\nset = [{omega}]\nvalues = [1.0]"),
+            "",
+            "causality input, the axis needs a parameter",
+        ),
+        (
+            format!("[[axes]]\nname = \"x\"\nphase = \"cruise\"\nset = [{omega}]\nvalues = [1.0]"),
+            "",
+            "axis 'x': the run has no phase 'cruise'",
+        ),
+        (
+            format!("[[axes]]\nname = \"v_end\"\nset = [{t}]\nvalues = [1.0]"),
+            "",
+            "metric 'v_end': the name is taken",
+        ),
+        (
+            format!("[[axes]]\nname = \"a,b\"\nset = [{t}]\nvalues = [1.0]"),
+            "",
+            "axis name 'a,b' must be",
+        ),
+        (
+            format!("[[axes]]\nname = \"wall\"\nset = [{t}]\nvalues = [1.0]"),
+            "",
+            "is a column of the table itself",
+        ),
+        (
+            format!("[[axes]]\nname = \"x\"\nset = [{t}]\nvalues = [1.0]"),
+            "phases = [\"cruise\"]",
+            "phases: the scenario has no phase 'cruise'",
+        ),
+        (
+            format!("[[axes]]\nname = \"x\"\nset = [{t}]\nvalues = [1.0]"),
+            "stop_time = -2.0",
+            "stop_time = -2 must be > 0",
+        ),
+        (
+            format!("[[axes]]\nname = \"x\"\nset = [{t}]\nvalues = [1.0]"),
+            "bogus = 1",
+            "unknown field `bogus`",
+        ),
+        (
+            format!("[[axes]]\nname = \"x\"\nset = [{t}]\nvalues = [1.0]\n[sampling]\nsamples = 3"),
+            "",
+            "samples belongs to random or lhs",
+        ),
+    ] {
+        let sweep = sweep_file(&dir, &s, &axes, extra);
+        let out = cosim(&[
+            "sweep",
+            sweep.to_str().unwrap(),
+            "--output-dir",
+            dir.join("o").to_str().unwrap(),
+        ]);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success(), "{axes} {extra}: accepted");
+        assert!(stderr.contains(needle), "{axes} {extra}: {stderr}");
+        assert_eq!(stderr.trim().lines().count(), 1, "{stderr}");
+        assert!(
+            !dir.join("o").exists(),
+            "a bad sweep touched the output folder"
+        );
+    }
+}
+
+#[test]
+fn random_and_latin_hypercube_samples_are_seeded_and_stratified() {
+    let dir = tmp("sweep-lhs");
+    let s = study_scenario(&dir, 1.0);
+    let plan = |method: &str, seed: u64| -> Vec<Vec<f64>> {
+        let axes = format!(
+            "[[axes]]\nname = \"T_band\"\nset = [{}]\nrange = [100.0, 200.0]\n\
+             [[axes]]\nname = \"m_c\"\nset = [\"car.m_c\"]\nrange = [30000.0, 40000.0]\n\
+             [[axes]]\nname = \"adhesion\"\nset = [\"car.adhesion\"]\nvalues = [0, 1]\n\
+             [sampling]\nmethod = \"{method}\"\nsamples = 10\nseed = {seed}\n",
+            four("T_band")
+        );
+        let sweep = cosim::sweep::Sweep::load(&sweep_file(&dir, &s, &axes, "")).unwrap();
+        sweep
+            .cases
+            .iter()
+            .map(|c| {
+                c.iter()
+                    .map(|v| {
+                        v.as_float()
+                            .unwrap_or_else(|| v.as_integer().unwrap() as f64)
+                    })
+                    .collect()
+            })
+            .collect()
+    };
+    let lhs = plan("lhs", 7);
+    assert_eq!(lhs.len(), 20, "10 samples crossed with the 2 grid values");
+    assert_eq!(lhs, plan("lhs", 7), "the same seed, the same cases");
+    assert_ne!(lhs, plan("lhs", 8));
+    // The grid's axis varies slowest; each grid point sees the same sample.
+    assert!(lhs[..10].iter().all(|c| c[2] == 0.0) && lhs[10..].iter().all(|c| c[2] == 1.0));
+    assert_eq!(
+        lhs[..10].iter().map(|c| &c[..2]).collect::<Vec<_>>(),
+        lhs[10..].iter().map(|c| &c[..2]).collect::<Vec<_>>()
+    );
+    // One point in each tenth of each range.
+    for (axis, (lo, hi)) in [(100.0, 200.0), (30000.0, 40000.0)].into_iter().enumerate() {
+        let mut strata: Vec<usize> = lhs[..10]
+            .iter()
+            .map(|c| ((c[axis] - lo) / (hi - lo) * 10.0) as usize)
+            .collect();
+        strata.sort();
+        assert_eq!(strata, (0..10).collect::<Vec<_>>(), "axis {axis}");
+    }
+    let random = plan("random", 7);
+    assert!(
+        random
+            .iter()
+            .all(|c| (100.0..200.0).contains(&c[0]) && (30000.0..40000.0).contains(&c[1]))
+    );
+    assert_ne!(random, lhs);
+}
