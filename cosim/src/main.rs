@@ -260,15 +260,21 @@ fn sweep(path: &Path, args: &SweepArgs) -> Result<(), Error> {
     });
     let s = cosim::sweep::run_local(&sweep, dir, jobs, &STOP)?;
     out!(
-        "{} cases: {} run now ({} failed), {} already in the table; {:.1} s wall on {} jobs: {:.1} cases per minute\n",
+        "{} cases: {} run now ({} failed), {} already in the table",
         sweep.cases.len(),
         s.ran,
         s.failed,
         s.skipped,
-        s.wall,
-        s.jobs,
-        s.ran as f64 / s.wall.max(1e-9) * 60.0
     );
+    if s.ran > 0 {
+        out!(
+            "; {:.1} s wall on {} jobs: {:.1} cases per minute",
+            s.wall,
+            s.jobs,
+            s.ran as f64 / s.wall.max(1e-9) * 60.0
+        );
+    }
+    out!("\n");
     for p in &s.outputs {
         out!("wrote {}\n", p.display());
     }

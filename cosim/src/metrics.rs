@@ -9,8 +9,9 @@
 //!   variable named; `mean`: their arithmetic mean; `rms`: √(mean of squares); `std`: the
 //!   population standard deviation (Welford's recurrence), e.g. a torque ripple;
 //! - `integral`: the trapezoidal rule over the samples, e.g. `P_dc` to an energy, J;
-//! - `first`: the time from the window's start to the first sample where a condition
-//!   (`car.v >= 27.5`) holds, s; no value if it never does;
+//! - `first`: the time from the start of the window's phase (of the run, without a phase)
+//!   to the first sample of the window where a condition (`car.v >= 27.5`), or any of a
+//!   list of them, holds, s; no value if none ever does;
 //! - `harmonic`: |X_n| / |X_1| of `x` against a frequency variable f (Hz): the phase
 //!   θ advances by 2π·f·Δt from sample to sample with the f of the earlier one, and
 //!   X_n = Σ x·e^{-jnθ} over the window (a rectangular window that follows the supply
@@ -60,8 +61,8 @@ pub struct MetricSpec {
     pub rms: Option<Vars>,
     pub std: Option<Vars>,
     pub integral: Option<Vars>,
-    /// A condition `instance.variable OP value`.
-    pub first: Option<String>,
+    /// A condition `instance.variable OP value`, or a list of them (any).
+    pub first: Option<Vars>,
     /// The signal whose harmonic is measured, with `order` and `frequency`.
     pub harmonic: Option<String>,
     pub order: Option<u32>,
@@ -91,7 +92,7 @@ enum Reduce {
 #[derive(Debug, Clone)]
 enum Kind {
     Reduce(Reduce),
-    First(Condition),
+    First(Vec<Condition>),
     Harmonic(u32),
 }
 
@@ -125,9 +126,16 @@ impl MetricSpec {
             }
         }
         if let Some(c) = &self.first {
-            let c = Condition::parse(c).map_err(|m| format!("metric '{name}': {m}"))?;
-            let v = c.variable.clone();
-            kinds.push((Kind::First(c), vec![v]));
+            let c = c
+                .list()
+                .iter()
+                .map(|c| Condition::parse(c).map_err(|m| format!("metric '{name}': {m}")))
+                .collect::<Result<Vec<_>, _>>()?;
+            if c.is_empty() {
+                return Err(format!("metric '{name}': first names no condition"));
+            }
+            let v = c.iter().map(|c| c.variable.clone()).collect();
+            kinds.push((Kind::First(c), v));
         }
         if let Some(x) = &self.harmonic {
             let order = self
@@ -357,9 +365,13 @@ impl Metric {
                     a.prev = Some((t, x));
                 }
             }
-            Kind::First(c) => {
+            Kind::First(conditions) => {
                 a.n += 1;
-                if a.first.is_none() && c.holds(values[self.slots[0]]) {
+                let holds = conditions
+                    .iter()
+                    .zip(&self.slots)
+                    .any(|(c, &s)| c.holds(values[s]));
+                if a.first.is_none() && holds {
                     a.first = Some(t - start);
                 }
                 a.prev = Some((t, 0.0));

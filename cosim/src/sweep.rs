@@ -516,15 +516,19 @@ impl Table {
         };
         let header = sweep.columns().join(",");
         let mut done = BTreeMap::new();
-        match std::fs::read(&path) {
-            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+        let mut bytes = match std::fs::read(&path) {
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => Vec::new(),
+            Err(e) => return Err(Error::file("read", &path)(e)),
+            Ok(bytes) => bytes,
+        };
+        // A line without its newline is a row (or the header) cut by a kill: dropped.
+        let whole = bytes.iter().rposition(|&b| b == b'\n').map_or(0, |i| i + 1);
+        match whole {
+            0 => {
                 std::fs::write(&path, format!("{header}\n"))
                     .map_err(Error::file("write", &path))?;
             }
-            Err(e) => return Err(Error::file("read", &path)(e)),
-            Ok(mut bytes) => {
-                // A line without its newline is a row cut by a kill: dropped.
-                let whole = bytes.iter().rposition(|&b| b == b'\n').map_or(0, |i| i + 1);
+            _ => {
                 if whole < bytes.len() {
                     bytes.truncate(whole);
                     std::fs::write(&path, &bytes).map_err(Error::file("write", &path))?;

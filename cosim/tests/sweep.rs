@@ -94,6 +94,14 @@ fn metrics_of_synthetic_signals_match_their_closed_forms() {
         name = "never"
         first = "m.r > 2"
         [[metrics]]
+        name = "first_in_window"
+        first = "m.r >= 0.1"
+        phase = "b"
+        from = 0.2
+        [[metrics]]
+        name = "first_of_any"
+        first = ["m.r >= 0.9", "m.s <= -0.4"]
+        [[metrics]]
         name = "final_a"
         final = "m.r"
         phase = "a"
@@ -139,6 +147,9 @@ fn metrics_of_synthetic_signals_match_their_closed_forms() {
     close("first_at_start", 0.0, 0.0);
     close("first", 0.75 - 0.6, 1.5 * h);
     assert_eq!(value(&v, "never"), None);
+    close("first_of_any", 0.4, 1.5 * h);
+    // Counted from the phase's start, looked for from the window's.
+    close("first_in_window", 0.2, 1.5 * h);
     // The instant of the change belongs to the phase that ends there.
     close("final_a", 0.6, 1e-12);
     close("min_b", -1.0, 1e-12);
