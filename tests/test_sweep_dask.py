@@ -113,9 +113,11 @@ def test_a_killed_worker_loses_no_case(cluster, tmp_path):
     while not journal.exists() or len(journal.read_text().splitlines()) < 2:
         assert time.monotonic() - started < 120, "no case finished"
         time.sleep(0.01)
+    # A worker that holds a case at this moment.
     pids = client.run(os.getpid)
-    victim = sorted(pids.values())[0]
-    os.kill(victim, signal.SIGKILL)
+    busy = [w for w, keys in client.processing().items() if keys]
+    assert busy, "no worker had a case to lose"
+    os.kill(pids[busy[0]], signal.SIGKILL)
     assert len(journal.read_text().splitlines()) - 1 < 6, "the sweep ended before the kill"
     run.join(timeout=300)
     assert not run.is_alive()
@@ -188,3 +190,31 @@ def test_the_shipped_studies_are_valid_and_can_be_shipped(name, cases, tmp_path)
     assert plan["cases"] == cases and plan["pending"] == list(range(cases))
     b = ts.bundle(Path(COSIM), path)
     assert sum(n.endswith(".fmu") for n in b.files) == 2
+
+
+def test_a_task_that_fails_keeps_the_finished_cases_and_the_table(cluster, tmp_path):
+    _, client = cluster
+    path = sweep_file(tmp_path, 1.0)
+    # A cosim that cannot run case 4 (a broken binary on a worker, say).
+    wrapper = tmp_path / "cosim-broken"
+    wrapper.write_text(f"""#!/bin/sh
+case "$*" in *"--run-case 4"*) echo "cosim: cannot run" >&2; exit 3;; esac
+exec {COSIM} "$@"
+""")
+    wrapper.chmod(0o755)
+    out = tmp_path / "dask"
+    with pytest.raises(ts.SweepError, match="case 4: cosim: cannot run"):
+        traction_cosim.run_sweep(path, client=client, output_dir=out, cosim=wrapper,
+                                 retries=0, progress=False)
+    table = pd.read_parquet(out / "cases.parquet")
+    assert 4 not in set(table["case"])
+    # What finished before the failure is in both files; a rerun runs only the rest.
+    rows = (out / "cases.csv").read_text().splitlines()[1:]
+    assert len(rows) == len(table)
+    again = traction_cosim.run_sweep(path, client=client, output_dir=out, progress=False)
+    assert list(again["case"]) == list(range(6))
+
+
+def test_the_status_of_a_row_with_commas_in_its_error():
+    assert ts._status('3,1.0,,,failed,"motor1: T_band = -1 not in [0.1, 100000]",0.012\n') == "failed"
+    assert ts._status("3,1.0,2.5,,ok,,0.012\n") == "ok"

@@ -196,6 +196,15 @@ struct SweepArgs<'a> {
     plan: bool,
     run_case: Option<usize>,
     no_run: bool,
+    retry_failed: bool,
+}
+
+/// The note on a torn last row of the journal, which opening the table dropped.
+fn torn_note(dir: &Path) {
+    eprintln!(
+        "cosim: note: dropped the torn last line of {} (a run killed while writing it); that case runs again",
+        dir.join(cosim::sweep::CASES_CSV).display()
+    );
 }
 
 /// `cosim sweep SWEEP.toml --output-dir DIR [--jobs N]`, and the parts a distributed
@@ -232,11 +241,14 @@ fn sweep(path: &Path, args: &SweepArgs) -> Result<(), Error> {
     if args.plan || args.no_run {
         let _held = cosim::output::OutputDir::lock(dir)?;
         let table = Table::open(&sweep, dir)?;
+        if table.torn {
+            torn_note(dir);
+        }
         if args.plan {
             let plan = serde_json::json!({
                 "columns": sweep.columns(),
                 "cases": sweep.cases.len(),
-                "pending": table.pending(&sweep),
+                "pending": table.pending(&sweep, args.retry_failed),
                 "record": sweep.record,
             });
             out!("{plan}\n");
@@ -258,7 +270,10 @@ fn sweep(path: &Path, args: &SweepArgs) -> Result<(), Error> {
     let jobs = args.jobs.unwrap_or_else(|| {
         std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get)
     });
-    let s = cosim::sweep::run_local(&sweep, dir, jobs, &STOP)?;
+    let s = cosim::sweep::run_local(&sweep, dir, jobs, args.retry_failed, &STOP)?;
+    if s.torn {
+        torn_note(dir);
+    }
     out!(
         "{} cases: {} run now ({} failed), {} already in the table",
         sweep.cases.len(),
@@ -352,6 +367,9 @@ enum Command {
         /// Writes DIR/cases.parquet from DIR/cases.csv, runs nothing.
         #[arg(long, conflicts_with = "jobs")]
         no_run: bool,
+        /// Runs the cases the table holds as failed again (their new rows count).
+        #[arg(long, conflicts_with_all = ["run_case", "no_run"])]
+        retry_failed: bool,
     },
 }
 
@@ -381,6 +399,7 @@ fn main() -> ExitCode {
             plan,
             run_case,
             no_run,
+            retry_failed,
         } => sweep(
             path,
             &SweepArgs {
@@ -389,6 +408,7 @@ fn main() -> ExitCode {
                 plan: *plan,
                 run_case: *run_case,
                 no_run: *no_run,
+                retry_failed: *retry_failed,
             },
         ),
     };

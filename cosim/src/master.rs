@@ -13,7 +13,7 @@
 use crate::error::{Error, Result};
 use crate::fmu::Fmu;
 use crate::instance::Instance;
-use crate::md::{Causality, Kind};
+use crate::md::{Causality, Kind, Variability};
 use crate::metrics::{MetricSpec, Metrics};
 use crate::output::OutputDir;
 use crate::scenario::{Algorithm, Condition, Scenario, split_ref};
@@ -532,7 +532,9 @@ impl System {
             };
             let mut sets = Vec::new();
             for (k, x) in &p.set {
-                sets.push((self.resolve(sp, k, &["input", "parameter"])?, *x));
+                let v = self.resolve(sp, k, &["input", "parameter"])?;
+                self.settable(sp, &p.name, k, v)?;
+                sets.push((v, *x));
             }
             phases.push((p, until, sets));
         }
@@ -782,11 +784,53 @@ impl System {
         Ok(recorders.iter().map(|r| r.next).min().unwrap_or(u64::MAX))
     }
 
+    /// Sets a phase's set-points; the instances they went to are read again, so that what
+    /// the cache holds of their inputs (a metric may read one) is the phase's from its
+    /// first instant.
     fn apply(&mut self, sets: &[(Var, f64)]) -> Result<()> {
         for &(v, x) in sets {
             self.instances[v.inst].set_real(&[v.vr], &[x])?;
         }
+        let mut touched: Vec<usize> = sets.iter().map(|(v, _)| v.inst).collect();
+        touched.sort_unstable();
+        touched.dedup();
+        for i in touched {
+            self.refresh(i)?;
+        }
         Ok(())
+    }
+
+    /// A phase may set `v` during the run: an input no connection drives (a connection
+    /// would overwrite it every step), or a tunable parameter.
+    fn settable(&self, sp: &str, phase: &str, name: &str, v: Var) -> Result<()> {
+        let md = self.instances[v.inst].fmu.md();
+        let sv = md
+            .variables
+            .iter()
+            .find(|s| s.value_reference == v.vr && s.kind == Kind::Real && !s.alias);
+        let why = match sv {
+            Some(s)
+                if s.causality == Causality::Parameter && s.variability != Variability::Tunable =>
+            {
+                Some(format!(
+                    "is a {} parameter: it cannot change during a run",
+                    s.variability
+                ))
+            }
+            Some(s)
+                if s.causality == Causality::Input && self.inputs[v.inst].vrs.contains(&v.vr) =>
+            {
+                Some("is a connected input: its connection overwrites it every step".to_string())
+            }
+            _ => None,
+        };
+        match why {
+            Some(why) => Err(scenario_err(
+                sp,
+                format!("phase '{phase}': set '{}' {why}", name.trim()),
+            )),
+            None => Ok(()),
+        }
     }
 
     /// One communication step from t; returns its doStep timing if this step was timed

@@ -16,7 +16,8 @@
 //!   θ advances by 2π·f·Δt from sample to sample with the f of the earlier one, and
 //!   X_n = Σ x·e^{-jnθ} over the window (a rectangular window that follows the supply
 //!   frequency: the fundamental's leakage into order n is of the order of
-//!   1/(π·n·cycles), 3e-4 for the 5th over 200 cycles).
+//!   1/(π·n·cycles), 3e-4 for the 5th over 200 cycles); no value over less than one period
+//!   (a frequency of 0, a window too short).
 //!
 //! `abs = true` takes |x| before any of the reductions but `first` and `harmonic`.
 //! A window is a phase (default: the whole run) less `from` seconds at its start, at most
@@ -409,9 +410,12 @@ impl Metric {
                 Reduce::Integral => a.integral,
             }),
             Kind::First(_) => a.first,
+            // Less than one period of the fundamental (a frequency of 0, a window too
+            // short) resolves no harmonic.
             Kind::Harmonic(_) => {
                 let one = a.fundamental.0.hypot(a.fundamental.1);
-                (one > 0.0).then(|| a.harmonic.0.hypot(a.harmonic.1) / one)
+                (one > 0.0 && a.theta.abs() >= std::f64::consts::TAU)
+                    .then(|| a.harmonic.0.hypot(a.harmonic.1) / one)
             }
         }
     }

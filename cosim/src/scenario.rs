@@ -114,8 +114,11 @@ impl Scenario {
         for i in &self.instances {
             instance_name(&i.name)?;
         }
-        for ph in &self.phases {
+        for (k, ph) in self.phases.iter().enumerate() {
             ph.check(sim.step)?;
+            if self.phases[..k].iter().any(|o| o.name == ph.name) {
+                return Err(format!("phase '{}' is named twice", ph.name));
+            }
         }
         for (k, r) in self.record.iter().enumerate() {
             r.check(sim)?;

@@ -10,7 +10,7 @@
 //! `wall` (s).
 
 use crate::error::{Error, Result};
-use crate::md::{Causality, Kind, ModelDescription};
+use crate::md::{Causality, Kind, ModelDescription, Variability};
 use crate::metrics::MetricSpec;
 use crate::scenario::{Scenario, split_ref};
 use serde::Deserialize;
@@ -22,6 +22,8 @@ use std::path::{Path, PathBuf};
 pub const CASES_CSV: &str = "cases.csv";
 /// The table as Parquet.
 pub const CASES_PARQUET: &str = "cases.parquet";
+/// The fingerprint of the sweep whose table the folder holds ([`Sweep::fingerprint`]).
+pub const CASES_SWEEP: &str = "cases.sweep";
 /// Per-case recordings, when the sweep asks for them: `cases/<case>/`.
 pub const CASES_DIR: &str = "cases";
 /// Column names the table uses itself.
@@ -192,6 +194,11 @@ impl Sweep {
             base.simulation.stop_time = t;
         }
         if let Some(keep) = &file.phases {
+            if keep.is_empty() {
+                return Err(err(
+                    "phases = [] keeps no phase (leave it out to run them all)".into(),
+                ));
+            }
             if let Some(p) = keep
                 .iter()
                 .find(|p| !base.phases.iter().any(|q| &q.name == *p))
@@ -223,6 +230,8 @@ impl Sweep {
                 .ok_or_else(|| format!("'{i}' has no variable '{v}' ({})", md.model_name))
         };
         let mut names: Vec<&str> = Vec::new();
+        // Each target once: a second axis on it would silently win over the first.
+        let mut targets: Vec<(&str, &str)> = Vec::new();
         let mut grid: Vec<&Vec<toml::Value>> = Vec::new();
         let mut ranges = Vec::new();
         for a in &file.axes {
@@ -242,7 +251,34 @@ impl Sweep {
             }
             let mut kinds = Vec::new();
             for t in &a.set {
+                if let Some((_, other)) = targets.iter().find(|(o, _)| o.trim() == t.trim()) {
+                    return Err(axis(format!(
+                        "'{}' is set by axis '{other}' already",
+                        t.trim()
+                    )));
+                }
+                targets.push((t, &a.name));
                 let v = variable(t).map_err(axis)?;
+                if a.phase.is_some() {
+                    if v.causality == Causality::Parameter && v.variability != Variability::Tunable
+                    {
+                        return Err(axis(format!(
+                            "'{}' is a {} parameter: a phase cannot change it during a run (leave out phase to set it for the whole run)",
+                            t.trim(),
+                            v.variability
+                        )));
+                    }
+                    let driven = base.connections.iter().any(|c| {
+                        c.split_once("->")
+                            .is_some_and(|(_, to)| to.trim() == t.trim())
+                    });
+                    if driven {
+                        return Err(axis(format!(
+                            "'{}' is a connected input: its connection overwrites it every step",
+                            t.trim()
+                        )));
+                    }
+                }
                 let allowed: &[Causality] = if a.phase.is_some() {
                     &[Causality::Input, Causality::Parameter]
                 } else {
@@ -425,6 +461,36 @@ impl Sweep {
         s
     }
 
+    /// What decides the results of the cases, as 16 hex digits (FNV-1a): the resolved
+    /// scenario (its stop time, phases, instances, connections, step and algorithm), the
+    /// FMUs' contents (not their paths: a moved folder resumes), the axes, the cases, the
+    /// metrics. A table is resumed only by a sweep with its fingerprint.
+    pub fn fingerprint(&self) -> Result<String> {
+        fn fnv(hash: &mut u64, bytes: &[u8]) {
+            for &b in bytes {
+                *hash ^= u64::from(b);
+                *hash = hash.wrapping_mul(0x0100_0000_01b3);
+            }
+        }
+        let mut s = self.base.clone();
+        if !self.record {
+            s.record.clear();
+        }
+        for path in s.fmus.values_mut() {
+            let bytes = std::fs::read(&*path).map_err(Error::file("read", &*path))?;
+            let mut h = 0xcbf2_9ce4_8422_2325;
+            fnv(&mut h, &bytes);
+            *path = PathBuf::from(format!("{h:016x}"));
+        }
+        let mut h = 0xcbf2_9ce4_8422_2325;
+        let text = format!(
+            "{s:?}|{:?}|{:?}|{:?}|{}",
+            self.axes, self.metrics, self.cases, self.record
+        );
+        fnv(&mut h, text.as_bytes());
+        Ok(format!("{h:016x}"))
+    }
+
     /// The table's columns.
     pub fn columns(&self) -> Vec<String> {
         let mut c = vec!["case".to_string()];
@@ -500,8 +566,10 @@ pub fn run_case(
 /// The journal `cases.csv` of an output folder, checked against the sweep.
 pub struct Table {
     path: PathBuf,
-    /// The finished rows, by case: their fields as written.
+    /// The finished rows, by case: their fields as written (a case run again: its last).
     pub done: BTreeMap<usize, Vec<String>>,
+    /// A last line without its newline (a run killed while writing it) was dropped.
+    pub torn: bool,
 }
 
 impl Table {
@@ -516,6 +584,31 @@ impl Table {
         };
         let header = sweep.columns().join(",");
         let mut done = BTreeMap::new();
+        let fingerprint = sweep.fingerprint()?;
+        let stamp = dir.join(CASES_SWEEP);
+        match std::fs::read_to_string(&stamp) {
+            Ok(text) if path.exists() => {
+                let theirs = text
+                    .lines()
+                    .find_map(|l| l.strip_prefix("fingerprint "))
+                    .unwrap_or("none");
+                if theirs != fingerprint {
+                    return Err(data(format!(
+                        "holds the table of another sweep: {} (or its scenario or FMUs) has changed since the table was started (fingerprint {fingerprint}, the table's {theirs}): use another output folder",
+                        sweep.path.display()
+                    )));
+                }
+            }
+            // Written before the table, so that a table never lacks it.
+            _ => std::fs::write(
+                &stamp,
+                format!(
+                    "fingerprint {fingerprint}\nsweep {}\n",
+                    sweep.path.display()
+                ),
+            )
+            .map_err(Error::file("write", &stamp))?,
+        }
         let mut bytes = match std::fs::read(&path) {
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => Vec::new(),
             Err(e) => return Err(Error::file("read", &path)(e)),
@@ -523,6 +616,7 @@ impl Table {
         };
         // A line without its newline is a row (or the header) cut by a kill: dropped.
         let whole = bytes.iter().rposition(|&b| b == b'\n').map_or(0, |i| i + 1);
+        let torn = whole < bytes.len();
         match whole {
             0 => {
                 std::fs::write(&path, format!("{header}\n"))
@@ -570,18 +664,31 @@ impl Table {
                             )));
                         }
                     }
-                    // A case persisted twice (a task retried after its row was written) counts once.
-                    done.entry(case).or_insert(fields);
+                    let n = fields.len();
+                    if !matches!(fields[n - 3].as_str(), "ok" | "failed")
+                        || fields[n - 1].parse::<f64>().is_err()
+                    {
+                        return Err(data(format!(
+                            "the row of case {case} has status '{}' and wall '{}': not a row cosim wrote",
+                            fields[n - 3],
+                            fields[n - 1]
+                        )));
+                    }
+                    // A case in the table twice (run again with --retry-failed): the last counts.
+                    done.insert(case, fields);
                 }
             }
         }
-        Ok(Table { path, done })
+        Ok(Table { path, done, torn })
     }
 
-    /// The cases not in the table yet.
-    pub fn pending(&self, sweep: &Sweep) -> Vec<usize> {
+    /// The cases not in the table yet, and with `retry_failed` those that failed.
+    pub fn pending(&self, sweep: &Sweep, retry_failed: bool) -> Vec<usize> {
         (0..sweep.cases.len())
-            .filter(|k| !self.done.contains_key(k))
+            .filter(|k| match self.done.get(k) {
+                None => true,
+                Some(f) => retry_failed && f[f.len() - 3] == "failed",
+            })
             .collect()
     }
 
@@ -632,6 +739,8 @@ pub struct Swept {
     pub skipped: usize,
     pub wall: f64,
     pub jobs: usize,
+    /// The journal's torn last line was dropped.
+    pub torn: bool,
     pub outputs: Vec<PathBuf>,
 }
 
@@ -670,12 +779,13 @@ pub fn run_local(
     sweep: &Sweep,
     dir: &Path,
     jobs: usize,
+    retry_failed: bool,
     stop: &std::sync::atomic::AtomicBool,
 ) -> Result<Swept> {
     use std::sync::atomic::{AtomicUsize, Ordering};
     let out = crate::output::OutputDir::lock(dir)?;
     let mut table = Table::open(sweep, dir)?;
-    let pending = table.pending(sweep);
+    let pending = table.pending(sweep, retry_failed);
     let skipped = sweep.cases.len() - pending.len();
     let jobs = jobs.clamp(1, pending.len().max(1));
     let started = std::time::Instant::now();
@@ -762,6 +872,7 @@ pub fn run_local(
         skipped,
         wall: started.elapsed().as_secs_f64(),
         jobs,
+        torn: table.torn,
         outputs: vec![dir.join(CASES_CSV), parquet],
     })
 }

@@ -125,6 +125,26 @@ fn bad_input_names_the_culprit() {
         let e = run(&p, &dir).err().unwrap();
         assert!(e.contains(needle), "{e} lacks {needle}");
     }
+    // A phase cannot set what it would not change: a connected input, a fixed parameter;
+    // nor may two phases share a name.
+    for (phases, needle) in [
+        (
+            "[[phases]]\nname = \"a\"\nduration = 0.01\n[phases.set]\n\"car.T_m1\" = 1.0\n",
+            "phase 'a': set 'car.T_m1' is a connected input",
+        ),
+        (
+            "[[phases]]\nname = \"a\"\nduration = 0.01\n[phases.set]\n\"motor1.Vdc\" = 2400.0\n",
+            "phase 'a': set 'motor1.Vdc' is a fixed parameter",
+        ),
+        (
+            "[[phases]]\nname = \"a\"\nduration = 0.01\n[[phases]]\nname = \"a\"\nduration = 0.01\n",
+            "phase 'a' is named twice",
+        ),
+    ] {
+        let p = scenario(&dir, &format!("{sim}{phases}"), &coupling());
+        let e = run(&p, &dir).err().unwrap();
+        assert!(e.contains(needle), "{e} lacks {needle}");
+    }
     let p = scenario(
         &dir,
         "[simulation]\nstep = 1e-4\nstop_time = 0.01\norder = [\"motor1\", \"motor1\", \"motor2\", \"motor3\", \"car\"]\n",

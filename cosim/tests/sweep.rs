@@ -120,6 +120,18 @@ fn metrics_of_synthetic_signals_match_their_closed_forms() {
         phase = "a"
         to = 0.3
         [[metrics]]
+        name = "half_period"
+        harmonic = "m.x"
+        order = 5
+        frequency = "m.f"
+        to = 0.01
+        [[metrics]]
+        name = "half_period"
+        harmonic = "m.x"
+        order = 5
+        frequency = "m.f"
+        to = 0.01
+        [[metrics]]
         name = "empty"
         mean = "m.r"
         phase = "b"
@@ -156,6 +168,16 @@ fn metrics_of_synthetic_signals_match_their_closed_forms() {
     close("max_abs", 1.0, 1e-12);
     close("max_to", 0.3, 1e-12);
     assert_eq!(value(&v, "empty"), None, "a window after the phase's end");
+    assert_eq!(
+        value(&v, "half_period"),
+        None,
+        "half a period resolves no harmonic"
+    );
+    assert_eq!(
+        value(&v, "half_period"),
+        None,
+        "half a period resolves no harmonic"
+    );
 }
 
 #[test]
@@ -202,15 +224,21 @@ fn bad_metrics_are_refused_naming_the_culprit() {
     }
 }
 
-/// A scenario of the coupled system: one phase "run" of `stop` s from rest at 153 rad/s,
-/// recording the metrics' variables at every step into `m.csv`.
+/// A scenario of the coupled system from rest: a phase "run" of `stop`/2 s at 153 rad/s,
+/// then "hold" at 140 rad/s, recording the metrics' variables at every step into `m.csv`.
 fn study_scenario(dir: &Path, stop: f64) -> std::path::PathBuf {
-    let set: String = (1..=4)
-        .map(|k| format!("\"motor{k}.omega_ref\" = 153.0\n"))
-        .collect();
+    let set = |w: f64| -> String {
+        (1..=4)
+            .map(|k| format!("\"motor{k}.omega_ref\" = {w:?}\n"))
+            .collect()
+    };
+    let half = stop / 2.0;
     let body = format!(
-        "[simulation]\nstep = 1e-4\nstop_time = {stop}\n[[phases]]\nname = \"run\"\nduration = {stop}\n[phases.set]\n{set}\
-         [[record]]\nfile = \"m.csv\"\ninterval = 1e-4\nvariables = [\"car.v\", \"motor1.T_e\", \"motor1.i_s_a\", \"motor1.f_s\", \"motor1.P_dc\", \"car.mu_x1\", \"car.mu_x2\"]\n"
+        "[simulation]\nstep = 1e-4\nstop_time = {stop}\n[[phases]]\nname = \"run\"\nduration = {half}\n[phases.set]\n{}\
+         [[phases]]\nname = \"hold\"\nduration = {half}\n[phases.set]\n{}\
+         [[record]]\nfile = \"m.csv\"\ninterval = 1e-4\nvariables = [\"car.v\", \"motor1.T_e\", \"motor1.i_s_a\", \"motor1.f_s\", \"motor1.P_dc\", \"car.mu_x1\", \"car.mu_x2\", \"motor1.omega_ref\"]\n",
+        set(153.0),
+        set(140.0)
     );
     scenario(dir, &body, &coupling())
 }
@@ -247,6 +275,18 @@ from = 0.5
 name = "i_rms"
 rms = "motor1.i_s_a"
 from = 0.5
+[[metrics]]
+name = "T_hold"
+mean = "motor1.T_e"
+phase = "hold"
+[[metrics]]
+name = "ref_hold"
+min = "motor1.omega_ref"
+phase = "hold"
+[[metrics]]
+name = "t_hold"
+first = "car.v >= 0.9"
+phase = "hold"
 "#;
 
 fn four(parameter: &str) -> String {
@@ -354,6 +394,9 @@ fn a_sweep_gives_the_metrics_of_separate_runs_bit_for_bit() {
             assert_eq!(row[3 + k], x, "case {case}, {name}");
         }
         assert_eq!(row[3 + want.len()], "ok");
+        // The second phase's set-point from its first instant.
+        let k = 3 + want.iter().position(|(n, _)| n == "ref_hold").unwrap();
+        assert_eq!(row[k], "140.0");
     }
     // The Parquet file holds the same table, by case (read back by the Python tests too).
     let parquet = std::fs::read(out.join("cases.parquet")).unwrap();
@@ -421,15 +464,20 @@ fn a_killed_sweep_resumes_without_recomputing_and_a_failing_case_is_a_row() {
         .unwrap();
     std::io::Write::write_all(&mut f, b"5,300.0,27.1").unwrap();
     drop(f);
-    let text = ok(&cosim(&[
+    let resumed = cosim(&[
         "sweep",
         sweep.to_str().unwrap(),
         "--output-dir",
         out.to_str().unwrap(),
-    ]));
+    ]);
+    let text = ok(&resumed);
     assert!(
         text.contains(&format!("{} already in the table", kept.len())),
         "{text}"
+    );
+    assert!(
+        String::from_utf8_lossy(&resumed.stderr).contains("dropped the torn last line"),
+        "the torn row was dropped without a word"
     );
     let after = std::fs::read_to_string(out.join("cases.csv")).unwrap();
     assert!(
@@ -472,20 +520,34 @@ fn a_killed_sweep_resumes_without_recomputing_and_a_failing_case_is_a_row() {
     let plan: serde_json::Value = serde_json::from_str(&plan).unwrap();
     assert_eq!(plan["cases"], 6);
     assert_eq!(plan["pending"], serde_json::json!([]));
-    // Another sweep into the same folder is refused: its cases have other values.
-    let other = sweep_file(&dir, &s, &axes.replace("250.0", "260.0"), "");
-    let e = cosim(&[
+    // The failed case again, on asking: it fails again, and its new row counts.
+    let again = ok(&cosim(&[
         "sweep",
-        other.to_str().unwrap(),
+        sweep.to_str().unwrap(),
         "--output-dir",
         out.to_str().unwrap(),
-    ]);
-    let stderr = String::from_utf8_lossy(&e.stderr);
-    assert!(!e.status.success());
-    assert!(
-        stderr.contains("case 4 was run with T_band = 250.0"),
-        "{stderr}"
-    );
+        "--retry-failed",
+    ]));
+    assert!(again.contains("1 run now (1 failed), 5 already"), "{again}");
+    assert_eq!(table(&out).len(), 6);
+    // Another sweep into the same folder is refused: other values, another stop time.
+    for other in [
+        sweep_file(&dir, &s, &axes.replace("250.0", "260.0"), ""),
+        sweep_file(&dir, &s, &axes, "stop_time = 1.5"),
+    ] {
+        let e = cosim(&[
+            "sweep",
+            other.to_str().unwrap(),
+            "--output-dir",
+            out.to_str().unwrap(),
+        ]);
+        let stderr = String::from_utf8_lossy(&e.stderr);
+        assert!(!e.status.success());
+        assert!(
+            stderr.contains("has changed since the table was started"),
+            "{stderr}"
+        );
+    }
 }
 
 #[test]
@@ -621,6 +683,26 @@ fn bad_sweep_files_get_one_line_naming_the_culprit() {
             format!("[[axes]]\nname = \"x\"\nset = [{t}]\nvalues = [1.0]\n[sampling]\nsamples = 3"),
             "",
             "samples belongs to random or lhs",
+        ),
+        (
+            format!("[[axes]]\nname = \"x\"\nset = [{t}]\nvalues = [1.0]\n[[axes]]\nname = \"y\"\nset = [\"motor2.T_band\"]\nvalues = [2.0]"),
+            "",
+            "'motor2.T_band' is set by axis 'x' already",
+        ),
+        (
+            "[[axes]]\nname = \"x\"\nphase = \"run\"\nset = [\"car.T_m1\"]\nvalues = [1.0]".to_string(),
+            "",
+            "'car.T_m1' is a connected input",
+        ),
+        (
+            "[[axes]]\nname = \"x\"\nphase = \"run\"\nset = [\"motor1.Vdc\"]\nvalues = [2400.0]".to_string(),
+            "",
+            "'motor1.Vdc' is a fixed parameter",
+        ),
+        (
+            format!("[[axes]]\nname = \"x\"\nset = [{t}]\nvalues = [1.0]"),
+            "phases = []",
+            "phases = [] keeps no phase",
         ),
     ] {
         let sweep = sweep_file(&dir, &s, &axes, extra);

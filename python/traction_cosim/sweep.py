@@ -23,6 +23,7 @@ writer as the local runner's.
 from __future__ import annotations
 
 import argparse
+import csv
 import fcntl
 import hashlib
 import json
@@ -182,40 +183,52 @@ class _Lock:
             os.close(self.fd)
 
 
-def run_sweep(path, client=None, output_dir=None, cosim=None, retries=2, progress=True):
+def run_sweep(path, client=None, output_dir=None, cosim=None, retries=2, progress=True,
+              retry_failed=False):
     """Runs the cases of the sweep file ``path`` that ``output_dir``'s table does not hold
-    yet on the Dask ``client``'s workers (a ``LocalCluster`` of the machine's cores when
-    ``client`` is None) and returns the whole table as a pandas DataFrame, by case.
+    yet (with ``retry_failed``, also those it holds as failed) on the Dask ``client``'s
+    workers (a ``LocalCluster`` of the machine's cores when ``client`` is None) and returns
+    the whole table as a pandas DataFrame, by case.
 
     ``output_dir`` defaults to ``results/sweeps/<sweep file's stem>``. Raises
     :class:`SweepError` for a sweep that cannot run (a bad file, a busy folder, a case whose
-    task failed ``retries + 1`` times; the cases that finished stay in the table)."""
+    task failed ``retries + 1`` times); the cases that finished stay in the table, and
+    ``cases.parquet`` is written from it whatever happens."""
     import pandas as pd
 
     path = Path(path)
     cosim = find_cosim(cosim)
     out = Path(output_dir) if output_dir is not None else Path("results") / "sweeps" / path.stem
     out.mkdir(parents=True, exist_ok=True)
-    plan = json.loads(_cosim(cosim, "sweep", str(path), "--output-dir", str(out), "--plan"))
+    plan_args = ["sweep", str(path), "--output-dir", str(out), "--plan"]
+    plan = json.loads(_cosim(cosim, *plan_args, *(["--retry-failed"] if retry_failed else [])))
     if plan["record"]:
         raise SweepError(f"{path}: record = true: per-case recordings are written by the "
                          "local runner (cosim sweep) only")
     pending = plan["pending"]
-    if pending:
-        own = client is None
-        if own:
-            from distributed import Client, LocalCluster
-            cluster = LocalCluster(n_workers=os.cpu_count() or 1, threads_per_worker=1,
-                                   dashboard_address=None)
-            client = Client(cluster)
-        try:
-            _submit(client, cosim, path, out, plan, pending, retries, progress)
-        finally:
+    try:
+        if pending:
+            own = client is None
             if own:
-                client.close()
-                cluster.close()
-    _cosim(cosim, "sweep", str(path), "--output-dir", str(out), "--no-run")
+                from distributed import Client, LocalCluster
+                cluster = LocalCluster(n_workers=os.cpu_count() or 1, threads_per_worker=1,
+                                       dashboard_address=None)
+                client = Client(cluster)
+            try:
+                _submit(client, cosim, path, out, plan, pending, retries, progress)
+            finally:
+                if own:
+                    client.close()
+                    cluster.close()
+    finally:
+        # The table of what finished, also after a failure or an interruption.
+        _cosim(cosim, "sweep", str(path), "--output-dir", str(out), "--no-run")
     return pd.read_parquet(out / "cases.parquet")
+
+
+def _status(line: str) -> str:
+    """The status field of a row of the table (an error message may hold commas)."""
+    return next(csv.reader([line]))[-3]
 
 
 def _submit(client, cosim, path, out, plan, pending, retries, progress):
@@ -230,26 +243,37 @@ def _submit(client, cosim, path, out, plan, pending, retries, progress):
                              retries=retries, pure=False)
                for k in pending]
     done, failed, total = plan["cases"] - len(pending), 0, plan["cases"]
+    written = set()
     with _Lock(out), open(out / "cases.csv", "a") as table:
-        iterator = as_completed(futures, with_results=False)
-        for fut in iterator:
-            try:
-                k, line = fut.result()
-            except Exception as e:
-                for f in futures:
-                    f.cancel()
-                raise SweepError(str(e).splitlines()[0] if str(e) else repr(e)) from None
+        def persist(fut):
+            nonlocal done, failed
+            k, line = fut.result()
             table.write(line)
             table.flush()
             os.fsync(table.fileno())
+            written.add(fut.key)
             done += 1
-            status = line.rsplit(",", 3)[-3]
+            status = _status(line)
             failed += status == "failed"
             if progress:
-                ran = done - (total - len(pending))
+                ran = len(written)
                 eta = (time.monotonic() - started) / ran * (len(pending) - ran)
                 print(f"cases {done}/{total} done, {failed} failed, ETA {eta:.0f} s "
                       f"(case {k} {status})", file=sys.stderr, flush=True)
+
+        try:
+            for fut in as_completed(futures, with_results=False):
+                try:
+                    persist(fut)
+                except Exception as e:
+                    raise SweepError(str(e).splitlines()[0] if str(e) else repr(e)) from None
+        except BaseException:
+            # Keep what finished before the failure or the interruption, stop the rest.
+            for fut in futures:
+                if fut.key not in written and fut.status == "finished":
+                    persist(fut)
+            client.cancel([f for f in futures if f.key not in written])
+            raise
 
 
 def main(argv=None) -> int:
@@ -264,6 +288,8 @@ def main(argv=None) -> int:
                        help="start a LocalCluster of N worker processes on this machine")
     p.add_argument("--cosim", help="the cosim binary (default: $COSIM, target/release/cosim, PATH)")
     p.add_argument("--retries", type=int, default=2, help="retries of a failed task (default 2)")
+    p.add_argument("--retry-failed", action="store_true",
+                   help="run the cases the table holds as failed again")
     p.add_argument("--connect-timeout", type=float, default=5.0,
                    help="seconds to reach the scheduler (default 5)")
     a = p.parse_args(argv)
@@ -287,7 +313,8 @@ def main(argv=None) -> int:
         try:
             workers = len(client.scheduler_info().get("workers", {}))
             started = time.monotonic()
-            table = run_sweep(a.sweep, client, a.output_dir, a.cosim, a.retries)
+            table = run_sweep(a.sweep, client, a.output_dir, a.cosim, a.retries,
+                              retry_failed=a.retry_failed)
             wall = time.monotonic() - started
         finally:
             client.close()
