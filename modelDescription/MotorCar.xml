@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MotorCar" guid="{19894d8b-1390-c119-3005-f1799cf7cc3e}" description="High-speed train motor car, 66 DOF (Table 2): car body, 2 bogie frames, 4 wheelsets, 8 axle boxes, 4 gearboxes, gears, pinions and motor rotors; nonlinear suspension, time-varying helical gear mesh (ISO 6336), Hertz + Polach wheel-rail contact, running resistance Eq. (15)" author="The traction-drive-fmu developers" version="0.1.0" copyright="Copyright (c) 2026 The traction-drive-fmu developers" license="MIT OR Apache-2.0 (LICENSE-MIT, LICENSE-APACHE); third-party licences in documentation/licenses/" generationTool="traction-drive-fmu fmi2 export layer 0.1.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="MotorCar" guid="{ee1bfc89-ce90-f703-ec05-a5fadfbdc626}" description="High-speed train motor car, 66 DOF (Table 2): car body, 2 bogie frames, 4 wheelsets, 8 axle boxes, 4 gearboxes, gears, pinions and motor rotors; nonlinear suspension, time-varying helical gear mesh (ISO 6336), Hertz + Polach wheel-rail contact, running resistance Eq. (15)" author="The traction-drive-fmu developers" version="0.1.0" copyright="Copyright (c) 2026 The traction-drive-fmu developers" license="MIT OR Apache-2.0 (LICENSE-MIT, LICENSE-APACHE); third-party licences in documentation/licenses/" generationTool="traction-drive-fmu fmi2 export layer 0.1.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="MotorCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -14,6 +14,7 @@
     <Unit name="m">
       <BaseUnit m="1"/>
       <DisplayUnit name="mm" factor="1000.0" offset="0.0"/>
+      <DisplayUnit name="um" factor="1000000.0" offset="0.0"/>
     </Unit>
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
@@ -728,6 +729,27 @@
     <ScalarVariable name="W_net" valueReference="210" description="Integral of motor and resistance power minus all dissipation since initialisation, J (E_mech - E_mech(0) - W_net is the energy residual)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
+    <ScalarVariable name="runout_p" valueReference="211" description="Eccentricity of each pinion on the line of action (half its radial run-out), exciting the mesh once per pinion revolution; 0 = none. [E] ISO 1328-2 run-out tolerance F_r = 0.8 F_p" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0.0" max="1000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="runout_g" valueReference="212" description="Eccentricity of each gear on the line of action (half its radial run-out), exciting the mesh once per gear revolution; 0 = none. [E] ISO 1328-2 run-out tolerance F_r = 0.8 F_p" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0.0" max="1000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault_k_loss" valueReference="213" description="Tooth fault (a crack) on tooth 0 of the wheel fault_wheel of drive fault_drive: fraction of the mesh stiffness lost at its peak while that tooth is in contact (sin^2 window over the total contact ratio); 0 = none. [E]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="0.9" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault_depth" valueReference="214" description="Tooth fault (a spall) on the same tooth: profile deviation at its peak, added to the transmission error while it is in contact; 0 = none. [E]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0.0" max="0.001" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="te_mesh" valueReference="215" description="Amplitude of the static transmission error at the mesh frequency from te_grade: half the quadrature sum of the two wheels&apos; ISO 1328-1 profile form tolerances f_fa, m (its 2nd and 3rd harmonics are 1/2 and 1/4 of it)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_pt_p" valueReference="216" description="ISO 1328-1 single pitch tolerance of the pinion at te_grade, m (0 with te_grade = 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_pt_g" valueReference="217" description="ISO 1328-1 single pitch tolerance of the gear at te_grade, m (0 with te_grade = 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
     <ScalarVariable name="multirate" valueReference="0" description="Integrator: 0 = single-rate RK4 of all 66 DOF at h_int; 1 = multirate RK4 (drive trains at h_int, everything else at 2 h_int, contact torque on the spins linearised over the slow step: faster with gear_seat = 0, first-order accurate in the coupling; a communication step shorter than 2 h_int is stepped single-rate). [E]" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
@@ -736,6 +758,18 @@
     </ScalarVariable>
     <ScalarVariable name="adhesion" valueReference="2" description="Rail condition of the Polach creep law: 0 = dry, 1 = wet. [M] Polach 2005 parameter sets" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="te_grade" valueReference="3" description="ISO 1328-1 accuracy grade of the pinion and the gear of each pair (1 = finest, 12 = coarsest), setting the unloaded static transmission error: profile form deviations as a harmonic series at the mesh frequency and single pitch deviations tooth by tooth, at their tolerances; 0 = ideal gears without transmission error (the paper models none). [S] ISO 1328-1:1995 tolerance formulas" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="12" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="te_seed" valueReference="4" description="Seed of the single pitch deviations (drive k uses te_seed + k). [E]" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000000" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault_drive" valueReference="5" description="Drive (1-4) whose pair carries the tooth fault of fault_k_loss and fault_depth. [E]" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="4" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault_wheel" valueReference="6" description="Wheel of the tooth fault: 1 = pinion, 2 = gear. [E]" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="2"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -845,109 +879,112 @@
       <Unknown index="211" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="109" dependencies="103 213" dependenciesKind="dependent dependent"/>
-      <Unknown index="110" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="111" dependencies="18 22 26 30 32 33 35 99 100 101 103 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="112" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="113" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="114" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="115" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="116" dependencies="1 71 72 103 213" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="117" dependencies="1 71 72 103 213" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="118" dependencies="1 71 72 103 213" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="119" dependencies="1 71 72 103 213" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="120" dependencies="1 103 213" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="121" dependencies="1 103 213" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="122" dependencies="1 103 213" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="123" dependencies="1 103 213" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="124" dependencies="1 18 22 26 30 32 33 35 83 84 85 102 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="125" dependencies="1 18 22 26 30 32 33 35 83 84 85 102 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="126" dependencies="1 18 22 26 30 32 33 35 83 84 85 102 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="127" dependencies="1 18 22 26 30 32 33 35 83 84 85 102 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="128" dependencies="1 18 22 26 30 32 33 35 83 84 85 102 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="129" dependencies="1 18 22 26 30 32 33 35 83 84 85 102 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="130" dependencies="1 18 22 26 30 32 33 35 83 84 85 102 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="131" dependencies="1 18 22 26 30 32 33 35 83 84 85 102 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="132" dependencies="103 213" dependenciesKind="dependent dependent"/>
-      <Unknown index="133" dependencies="103 213" dependenciesKind="dependent dependent"/>
-      <Unknown index="134" dependencies="103 213" dependenciesKind="dependent dependent"/>
-      <Unknown index="135" dependencies="103 213" dependenciesKind="dependent dependent"/>
-      <Unknown index="136" dependencies="103 213" dependenciesKind="dependent dependent"/>
-      <Unknown index="137" dependencies="103 213" dependenciesKind="dependent dependent"/>
-      <Unknown index="138" dependencies="103 213" dependenciesKind="dependent dependent"/>
-      <Unknown index="139" dependencies="103 213" dependenciesKind="dependent dependent"/>
-      <Unknown index="140" dependencies="103 213" dependenciesKind="dependent dependent"/>
-      <Unknown index="141" dependencies="103 213" dependenciesKind="dependent dependent"/>
-      <Unknown index="142" dependencies="103 213" dependenciesKind="dependent dependent"/>
-      <Unknown index="143" dependencies="103 213" dependenciesKind="dependent dependent"/>
-      <Unknown index="144" dependencies="103 213" dependenciesKind="dependent dependent"/>
-      <Unknown index="145" dependencies="103 213" dependenciesKind="dependent dependent"/>
-      <Unknown index="146" dependencies="103 213" dependenciesKind="dependent dependent"/>
-      <Unknown index="147" dependencies="103 213" dependenciesKind="dependent dependent"/>
-      <Unknown index="148" dependencies="103 213" dependenciesKind="dependent dependent"/>
-      <Unknown index="149" dependencies="103 213" dependenciesKind="dependent dependent"/>
-      <Unknown index="150" dependencies="103 213" dependenciesKind="dependent dependent"/>
-      <Unknown index="151" dependencies="103 213" dependenciesKind="dependent dependent"/>
-      <Unknown index="152" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="153" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="154" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="155" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="156" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="157" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="158" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="159" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="160" dependencies="70 71 72 73 74 75 76 77 78 79 80 81 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="161" dependencies="70 71 72 73 74 75 76 77 78 79 80 81 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="162" dependencies="70 71 72 73 74 75 76 77 78 79 80 81 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="163" dependencies="70 71 72 73 74 75 76 77 78 79 80 81 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="164" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="165" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="166" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="167" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="168" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="169" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="170" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="171" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="172" dependencies="103 213" dependenciesKind="dependent dependent"/>
-      <Unknown index="173" dependencies="103 213" dependenciesKind="dependent dependent"/>
-      <Unknown index="174" dependencies="103 213" dependenciesKind="dependent dependent"/>
-      <Unknown index="175" dependencies="103 213" dependenciesKind="dependent dependent"/>
-      <Unknown index="176" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="177" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="178" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="179" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="180" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="181" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="182" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="183" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="184" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="185" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="186" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="187" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="188" dependencies="18 102 213" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="189" dependencies="18 102 213" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="190" dependencies="18 102 213" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="191" dependencies="18 102 213" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="192" dependencies="15 16 18 22 32 33 35 102 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="193" dependencies="15 16 18 22 32 33 35 102 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="194" dependencies="15 16 18 22 32 33 35 102 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="195" dependencies="15 16 18 22 32 33 35 102 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="196" dependencies="15 16 18 22 32 33 35 102 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="197" dependencies="15 16 18 22 32 33 35 102 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="198" dependencies="15 16 18 22 32 33 35 102 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="199" dependencies="15 16 18 22 32 33 35 102 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="200" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="201" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="202" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="203" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="204" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="205" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="206" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="207" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="208" dependencies="18 22 26 30 32 33 35 99 100 101 103 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="209" dependencies="1 71 72 103 105 106 107 108 213" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="210" dependencies="213" dependenciesKind="dependent"/>
-      <Unknown index="211" dependencies="213" dependenciesKind="dependent"/>
+      <Unknown index="109" dependencies="103 220" dependenciesKind="dependent dependent"/>
+      <Unknown index="110" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="111" dependencies="103 220" dependenciesKind="dependent dependent"/>
+      <Unknown index="112" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="113" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="114" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="115" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="116" dependencies="103 220" dependenciesKind="dependent dependent"/>
+      <Unknown index="117" dependencies="103 220" dependenciesKind="dependent dependent"/>
+      <Unknown index="118" dependencies="103 220" dependenciesKind="dependent dependent"/>
+      <Unknown index="119" dependencies="103 220" dependenciesKind="dependent dependent"/>
+      <Unknown index="120" dependencies="103 220" dependenciesKind="dependent dependent"/>
+      <Unknown index="121" dependencies="103 220" dependenciesKind="dependent dependent"/>
+      <Unknown index="122" dependencies="103 220" dependenciesKind="dependent dependent"/>
+      <Unknown index="123" dependencies="103 220" dependenciesKind="dependent dependent"/>
+      <Unknown index="124" dependencies="1 18 22 26 30 32 33 35 83 84 85 102 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="125" dependencies="1 18 22 26 30 32 33 35 83 84 85 102 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="126" dependencies="1 18 22 26 30 32 33 35 83 84 85 102 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="127" dependencies="1 18 22 26 30 32 33 35 83 84 85 102 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="128" dependencies="1 18 22 26 30 32 33 35 83 84 85 102 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="129" dependencies="1 18 22 26 30 32 33 35 83 84 85 102 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="130" dependencies="1 18 22 26 30 32 33 35 83 84 85 102 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="131" dependencies="1 18 22 26 30 32 33 35 83 84 85 102 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="132" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="133" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="134" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="135" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="136" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="137" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="138" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="139" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="140" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="141" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="142" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="143" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="144" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="145" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="146" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="147" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="148" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="149" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="150" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="151" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="152" dependencies="220 222" dependenciesKind="dependent dependent"/>
+      <Unknown index="153" dependencies="220 222" dependenciesKind="dependent dependent"/>
+      <Unknown index="154" dependencies="220 222" dependenciesKind="dependent dependent"/>
+      <Unknown index="155" dependencies="220 222" dependenciesKind="dependent dependent"/>
+      <Unknown index="156" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="157" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="158" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="159" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="160" dependencies="70 71 72 73 74 75 76 77 78 79 80 81 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="161" dependencies="70 71 72 73 74 75 76 77 78 79 80 81 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="162" dependencies="70 71 72 73 74 75 76 77 78 79 80 81 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="163" dependencies="70 71 72 73 74 75 76 77 78 79 80 81 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="164" dependencies="220 222" dependenciesKind="dependent dependent"/>
+      <Unknown index="165" dependencies="220 222" dependenciesKind="dependent dependent"/>
+      <Unknown index="166" dependencies="220 222" dependenciesKind="dependent dependent"/>
+      <Unknown index="167" dependencies="220 222" dependenciesKind="dependent dependent"/>
+      <Unknown index="168" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="169" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="170" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="171" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="172" dependencies="220 222" dependenciesKind="dependent dependent"/>
+      <Unknown index="173" dependencies="220 222" dependenciesKind="dependent dependent"/>
+      <Unknown index="174" dependencies="220 222" dependenciesKind="dependent dependent"/>
+      <Unknown index="175" dependencies="220 222" dependenciesKind="dependent dependent"/>
+      <Unknown index="176" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="177" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="178" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="179" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="180" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="181" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="182" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="183" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="184" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="185" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="186" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="187" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="188" dependencies="18 102 220" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="189" dependencies="18 102 220" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="190" dependencies="18 102 220" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="191" dependencies="18 102 220" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="192" dependencies="15 16 18 22 32 33 35 102 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="193" dependencies="15 16 18 22 32 33 35 102 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="194" dependencies="15 16 18 22 32 33 35 102 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="195" dependencies="15 16 18 22 32 33 35 102 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="196" dependencies="15 16 18 22 32 33 35 102 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="197" dependencies="15 16 18 22 32 33 35 102 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="198" dependencies="15 16 18 22 32 33 35 102 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="199" dependencies="15 16 18 22 32 33 35 102 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="200" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="201" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="202" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="203" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="204" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="205" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="206" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="207" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="208" dependencies="103 220" dependenciesKind="dependent dependent"/>
+      <Unknown index="209" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="210" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="211" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="216" dependencies="220 222" dependenciesKind="dependent dependent"/>
+      <Unknown index="217" dependencies="220 222" dependenciesKind="dependent dependent"/>
+      <Unknown index="218" dependencies="220 222" dependenciesKind="dependent dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

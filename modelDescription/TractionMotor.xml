@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TractionMotor" guid="{9ba5ac0e-8374-ab0b-4f1b-19f9b8e48102}" description="High-speed train traction motor: dq induction machine (Eqs. 4-7), two-level VSI (U0..U7, Eq. 8), direct torque control with speed PI (Eqs. 13-14), grid power (Eq. 12)" author="The traction-drive-fmu developers" version="0.1.0" copyright="Copyright (c) 2026 The traction-drive-fmu developers" license="MIT OR Apache-2.0 (LICENSE-MIT, LICENSE-APACHE); third-party licences in documentation/licenses/" generationTool="traction-drive-fmu fmi2 export layer 0.1.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TractionMotor" guid="{a4a85a7e-038c-0f69-6dbe-507f0f1f2dde}" description="High-speed train traction motor: dq induction machine (Eqs. 4-7), two-level VSI (U0..U7, Eq. 8), direct torque control with speed PI (Eqs. 13-14), grid power (Eq. 12)" author="The traction-drive-fmu developers" version="0.1.0" copyright="Copyright (c) 2026 The traction-drive-fmu developers" license="MIT OR Apache-2.0 (LICENSE-MIT, LICENSE-APACHE); third-party licences in documentation/licenses/" generationTool="traction-drive-fmu fmi2 export layer 0.1.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TractionMotor" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -253,6 +253,15 @@
     <ScalarVariable name="P_grid" valueReference="61" description="Catenary power by Eq. (12) for n_grid_motors motors like this one plus the auxiliary load, W, positive = drawn (P_F), negative = fed back (-P_B)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
+    <ScalarVariable name="i_rr_a" valueReference="62" description="Rotor current of phase a in rotor coordinates (the current in the rotor&apos;s own phase a, referred to the stator&apos;s turns; at the slip frequency in steady state), A" causality="output" variability="continuous" initial="calculated">
+      <Real unit="A"/>
+    </ScalarVariable>
+    <ScalarVariable name="i_rr_b" valueReference="63" description="Rotor current of phase b in rotor coordinates, referred to the stator, A" causality="output" variability="continuous" initial="calculated">
+      <Real unit="A"/>
+    </ScalarVariable>
+    <ScalarVariable name="i_rr_c" valueReference="64" description="Rotor current of phase c in rotor coordinates, referred to the stator, A" causality="output" variability="continuous" initial="calculated">
+      <Real unit="A"/>
+    </ScalarVariable>
     <ScalarVariable name="n_p" valueReference="0" description="Number of pole pairs. [P] 49 Hz stator = 2 x 24.5 Hz pinion rotation" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="20" start="2"/>
     </ScalarVariable>
@@ -314,22 +323,25 @@
       <Unknown index="60" dependencies="" dependenciesKind=""/>
       <Unknown index="61" dependencies="" dependenciesKind=""/>
       <Unknown index="62" dependencies="" dependenciesKind=""/>
-      <Unknown index="66" dependencies="" dependenciesKind=""/>
-      <Unknown index="67" dependencies="" dependenciesKind=""/>
-      <Unknown index="68" dependencies="" dependenciesKind=""/>
+      <Unknown index="63" dependencies="" dependenciesKind=""/>
+      <Unknown index="64" dependencies="" dependenciesKind=""/>
+      <Unknown index="65" dependencies="" dependenciesKind=""/>
       <Unknown index="69" dependencies="" dependenciesKind=""/>
       <Unknown index="70" dependencies="" dependenciesKind=""/>
       <Unknown index="71" dependencies="" dependenciesKind=""/>
+      <Unknown index="72" dependencies="" dependenciesKind=""/>
+      <Unknown index="73" dependencies="" dependenciesKind=""/>
+      <Unknown index="74" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="23" dependencies="16 18" dependenciesKind="dependent dependent"/>
-      <Unknown index="24" dependencies="9 10 21 63" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="25" dependencies="3 4 5 10 63" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="24" dependencies="9 10 21 66" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="25" dependencies="3 4 5 10 66" dependenciesKind="dependent dependent dependent dependent dependent"/>
       <Unknown index="35" dependencies="" dependenciesKind=""/>
       <Unknown index="36" dependencies="" dependenciesKind=""/>
       <Unknown index="37" dependencies="" dependenciesKind=""/>
-      <Unknown index="38" dependencies="16 18 31 63 72" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="39" dependencies="9 10 21 31 63 72" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="38" dependencies="16 18 31 66 75" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="39" dependencies="9 10 21 31 66 75" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="40" dependencies="" dependenciesKind=""/>
       <Unknown index="41" dependencies="" dependenciesKind=""/>
       <Unknown index="42" dependencies="" dependenciesKind=""/>
@@ -346,19 +358,22 @@
       <Unknown index="53" dependencies="" dependenciesKind=""/>
       <Unknown index="54" dependencies="" dependenciesKind=""/>
       <Unknown index="55" dependencies="" dependenciesKind=""/>
-      <Unknown index="56" dependencies="8 31 72" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="57" dependencies="8 31 63 72" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="56" dependencies="8 31 75" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="57" dependencies="8 31 66 75" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="58" dependencies="" dependenciesKind=""/>
       <Unknown index="59" dependencies="8 31" dependenciesKind="dependent dependent"/>
       <Unknown index="60" dependencies="" dependenciesKind=""/>
       <Unknown index="61" dependencies="" dependenciesKind=""/>
       <Unknown index="62" dependencies="29 30" dependenciesKind="dependent dependent"/>
-      <Unknown index="66" dependencies="" dependenciesKind=""/>
-      <Unknown index="67" dependencies="" dependenciesKind=""/>
-      <Unknown index="68" dependencies="" dependenciesKind=""/>
+      <Unknown index="63" dependencies="" dependenciesKind=""/>
+      <Unknown index="64" dependencies="" dependenciesKind=""/>
+      <Unknown index="65" dependencies="" dependenciesKind=""/>
       <Unknown index="69" dependencies="" dependenciesKind=""/>
-      <Unknown index="70" dependencies="31 63 72" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="70" dependencies="" dependenciesKind=""/>
       <Unknown index="71" dependencies="" dependenciesKind=""/>
+      <Unknown index="72" dependencies="" dependenciesKind=""/>
+      <Unknown index="73" dependencies="31 66 75" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="74" dependencies="" dependenciesKind=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -16,7 +16,7 @@ use crate::machine::{MachineParams, Propagator};
 use crate::variables::{B, BOOLEANS, I, INTEGERS, R, REALS};
 use fmi_core::{Context, ModelError, StateError, StateReader, StateWriter, Values, Variable};
 use num_complex::Complex64 as C;
-use std::f64::consts::PI;
+use std::f64::consts::{PI, TAU};
 
 /// Derived, checked configuration (rebuilt from the parameters, never serialized).
 #[derive(Debug, Clone)]
@@ -46,6 +46,9 @@ struct State {
     i_r: C,
     t_e: f64,
     omega: f64,
+    /// Electrical angle of the rotor's phase a axis from the stator's, n_p·∫ω dt, rad
+    /// in [0, 2π): the rotor-frame currents turn the stator-frame ones back by it.
+    theta_r: f64,
     t0: f64,
     t: f64,
     next_sample: u64,
@@ -264,6 +267,7 @@ impl State {
             i_r: z,
             t_e: 0.0,
             omega,
+            theta_r: 0.0,
             t0,
             t: t0,
             next_sample: 0,
@@ -292,7 +296,7 @@ impl State {
                 d.torque_est,
             ]
             .iter()
-            .chain([d.torque_ref, d.theta, d.bias].iter())
+            .chain([d.torque_ref, d.theta, d.bias, self.theta_r].iter())
             .all(|x| x.is_finite());
         if !finite {
             return Err("a non-finite value in the motor's state".into());
@@ -325,6 +329,7 @@ impl State {
         if d.integral.abs() > limit
             || d.bias.abs() > cfg.dtc.torque_band
             || !(0.0..=std::f64::consts::TAU).contains(&d.theta)
+            || !(0.0..=std::f64::consts::TAU).contains(&self.theta_r)
         {
             return Err("controller state beyond its clamps".into());
         }
@@ -362,6 +367,7 @@ impl State {
         acc.torque_impulse += tau * torque_mean;
         acc.e_mech += tau * torque_mean * self.omega;
         (self.psi_s, self.psi_r, self.i_s, self.i_r, self.t_e) = (psi_s, psi_r, i_s, i_r, t_e);
+        self.theta_r = (self.theta_r + m.pole_pairs * self.omega * tau).rem_euclid(TAU);
         if cfg.lumped {
             self.omega += tau * (torque_mean - load - cfg.damping * self.omega) / cfg.inertia;
         }
@@ -395,6 +401,8 @@ impl TractionMotor {
         (v[R::i_s_a], v[R::i_s_b], v[R::i_s_c]) = (a, b, c);
         let [a, b, c] = inverse_clarke(st.i_r);
         (v[R::i_r_a], v[R::i_r_b], v[R::i_r_c]) = (a, b, c);
+        let [a, b, c] = inverse_clarke(st.i_r * C::from_polar(1.0, -st.theta_r));
+        (v[R::i_rr_a], v[R::i_rr_b], v[R::i_rr_c]) = (a, b, c);
         let vdc = v[R::Vdc];
         let [a, b, c] = phase_voltages(vdc, st.dtc.vector);
         (v[R::u_s_a], v[R::u_s_b], v[R::u_s_c]) = (a, b, c);
@@ -594,6 +602,7 @@ impl fmi_core::Model for TractionMotor {
             d.torque_ref,
             d.theta,
             d.bias,
+            st.theta_r,
         ] {
             w.f64(x);
         }
@@ -615,7 +624,7 @@ impl fmi_core::Model for TractionMotor {
         for x in c.iter_mut() {
             *x = C::new(r.f64()?, r.f64()?);
         }
-        let mut f = [0.0; 9];
+        let mut f = [0.0; 10];
         for x in f.iter_mut() {
             *x = r.f64()?;
         }
@@ -664,6 +673,7 @@ impl fmi_core::Model for TractionMotor {
             i_r: c[3],
             t_e: f[0],
             omega: f[1],
+            theta_r: f[9],
             t0: f[2],
             t: f[3],
             next_sample,

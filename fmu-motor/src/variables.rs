@@ -76,6 +76,9 @@ fmi_core::variable_table! { real: pub enum R, pub static REALS {
     P_dc => V::output("P_dc", "W", "Electrical power into the machine u.i (= inverter DC-side power for a lossless inverter) averaged over the last step, W, positive = motoring").display("kW"),
     P_loss => V::output("P_loss", "W", "Stator and rotor copper losses averaged over the last step, W").display("kW"),
     P_grid => V::output("P_grid", "W", "Catenary power by Eq. (12) for n_grid_motors motors like this one plus the auxiliary load, W, positive = drawn (P_F), negative = fed back (-P_B)").display("kW"),
+    i_rr_a => V::output("i_rr_a", "A", "Rotor current of phase a in rotor coordinates (the current in the rotor's own phase a, referred to the stator's turns; at the slip frequency in steady state), A"),
+    i_rr_b => V::output("i_rr_b", "A", "Rotor current of phase b in rotor coordinates, referred to the stator, A"),
+    i_rr_c => V::output("i_rr_c", "A", "Rotor current of phase c in rotor coordinates, referred to the stator, A"),
 } }
 
 fmi_core::variable_table! { integer: pub enum I, pub static INTEGERS {

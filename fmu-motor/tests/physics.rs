@@ -346,3 +346,63 @@ fn exact_propagator_matches_fine_rk4_of_eq5() {
         }
     }
 }
+
+/// The frequency of `x` sampled every `dt` from its rising crossings of its mean, with a
+/// hysteresis of half its RMS against the switching ripple.
+fn crossing_frequency(x: &[f64], dt: f64) -> f64 {
+    let m = x.iter().sum::<f64>() / x.len() as f64;
+    let band = 0.5 * (x.iter().map(|v| (v - m).powi(2)).sum::<f64>() / x.len() as f64).sqrt();
+    let (mut armed, mut rising) = (false, Vec::new());
+    for (k, w) in x.windows(2).enumerate() {
+        if w[1] < m - band {
+            armed = true;
+        } else if armed && w[0] < m + band && w[1] >= m + band {
+            armed = false;
+            rising.push((k as f64 + (m + band - w[0]) / (w[1] - w[0])) * dt);
+        }
+    }
+    assert!(rising.len() >= 3, "{} crossings", rising.len());
+    (rising.len() - 1) as f64 / (rising[rising.len() - 1] - rising[0])
+}
+
+#[test]
+fn rotor_frame_currents_turn_at_the_slip_frequency_of_the_circuit() {
+    let m = default_machine();
+    let omega = 100.0;
+    for torque in [2500.0, -1500.0] {
+        let mut motor = magnetised(omega, torque);
+        motor.run(0.3, |_| {});
+        let (mut rotor_frame, mut stator_frame, mut t, mut psi) =
+            (Vec::new(), Vec::new(), Mean::default(), Mean::default());
+        let (mut rr2, mut r2) = (Mean::default(), Mean::default());
+        motor.run(3.5, |m| {
+            rotor_frame.push(m.get(R::i_rr_a));
+            stator_frame.push(m.get(R::i_r_a));
+            t.add(m.get(R::T_e_avg));
+            psi.add(m.get(R::psi_s));
+            let rr = [R::i_rr_a, R::i_rr_b, R::i_rr_c].map(|r| m.get(r).powi(2));
+            rr2.add(rr.iter().sum::<f64>() / 3.0);
+            r2.add(m.currents().1.norm_sqr() / 3.0);
+        });
+        // The slip frequency of the steady state at the measured torque and flux.
+        let (w2, _, _) = circuit_for_torque(&m, psi.get(), t.get());
+        let slip = w2.abs() / (2.0 * PI);
+        let f = crossing_frequency(&rotor_frame, motor.h);
+        assert_rel("rotor-frame frequency", f, slip, 0.02);
+        // In stator coordinates the same currents turn at the stator frequency.
+        let fs = (m.pole_pairs * omega + w2) / (2.0 * PI);
+        assert_rel(
+            "stator-frame frequency",
+            crossing_frequency(&stator_frame, motor.h),
+            fs,
+            0.01,
+        );
+        // A rotation of the frame keeps the RMS.
+        assert_rel(
+            "rotor RMS in either frame",
+            rr2.get().sqrt(),
+            r2.get().sqrt(),
+            1e-9,
+        );
+    }
+}

@@ -5,10 +5,11 @@
 
 use crate::dof::{self, NQ};
 use crate::dynamics::Diag;
+use crate::excitation::Excitation;
 use crate::gear::Gear;
 
-/// Drive-train constants (per drive, all alike).
-#[derive(Debug, Clone, Copy)]
+/// Drive-train constants (per drive, all alike but for the gears' excitations).
+#[derive(Debug, Clone)]
 pub struct Drive {
     pub gear: Gear,
     pub z_pinion: f64,
@@ -22,6 +23,8 @@ pub struct Drive {
     /// The gear is held on its axle rigidly (a constraint applied by the equations of
     /// motion) instead of through the restraint `k_gw`, `c_gw`.
     pub rigid_seat: bool,
+    /// Each pair's transmission error, run-out and tooth fault ([`crate::excitation`]).
+    pub excitation: [Excitation; 4],
 }
 
 /// Powers summed over an evaluation of the equations of motion, W.
@@ -31,7 +34,8 @@ pub struct Powers {
     pub motor: f64,
     /// Dissipated by dampers (and the anti-yaw dampers' Maxwell elements).
     pub dissipated: f64,
-    /// Put in by the time-varying mesh stiffness, ½ k̇ δ².
+    /// Put in by the time-varying mesh stiffness and the transmission error:
+    /// ½ k̇ (δ − e)² − k (δ − e) ė.
     pub parametric: f64,
 }
 
@@ -56,6 +60,22 @@ impl Drive {
         let delta = -self.gear.rb1 * (q[p] - q[b]) - self.gear.rb2 * (q[g] - q[b]);
         let turns = self.z_pinion * (q[b] - q[p]) / std::f64::consts::TAU + self.phi0;
         (delta, turns)
+    }
+
+    /// Mesh stiffness, N/m, the transmission error, m, and their derivatives in mesh cycles
+    /// of drive `j` at `turns`.
+    #[inline]
+    fn stiffness_and_error(&self, j: usize, turns: f64) -> (f64, f64, f64, f64) {
+        let (shape, slope) = self.gear.shape_and_slope(turns);
+        let x = &self.excitation[j];
+        if !x.is_active() {
+            return (self.gear.k_mean * shape, self.gear.k_mean * slope, 0.0, 0.0);
+        }
+        let (factor, dfactor) = x.stiffness(turns);
+        let (e, de) = x.error(turns);
+        let k = self.gear.k_mean * shape * factor;
+        let dk = self.gear.k_mean * (slope * factor + shape * dfactor);
+        (k, dk, e, de)
     }
 
     /// The forces of drive `j` with motor torque `t_m` into `f`, its powers into `powers`.
@@ -85,19 +105,29 @@ impl Drive {
 
         let (delta, turns) = self.mesh(j, q);
         let deltad = -rb1 * (qd[p] - qd[b]) - rb2 * (qd[g] - qd[b]);
-        let (shape, slope) = self.gear.shape_and_slope(turns);
-        let k = self.gear.k_mean * shape;
-        let (fe, engaged) = self.engagement(delta);
-        let fm = k * fe + if engaged { self.c_mesh * deltad } else { 0.0 };
+        let (k, dk, e, de) = self.stiffness_and_error(j, turns);
+        let turns_d = self.z_pinion * (qd[b] - qd[p]) / std::f64::consts::TAU;
+        let (fe, engaged) = self.engagement(delta - e);
+        let fm = k * fe
+            + if engaged {
+                self.c_mesh * (deltad - de * turns_d)
+            } else {
+                0.0
+            };
         f[p] += rb1 * fm;
         f[g] += rb2 * fm;
         f[b] -= (rb1 + rb2) * fm;
         if engaged {
-            powers.dissipated += self.c_mesh * deltad * deltad;
+            powers.dissipated += self.c_mesh * (deltad - de * turns_d).powi(2);
         }
-        let kdot =
-            self.gear.k_mean * slope * self.z_pinion * (qd[b] - qd[p]) / std::f64::consts::TAU;
-        powers.parametric += 0.5 * kdot * fe * fe;
+        // The mesh damper does work on the bodies at δ̇ but dissipates at δ̇ − ė: the
+        // transmission error puts in the difference, with the spring's −k (δ − e) ė.
+        let damper = if engaged {
+            self.c_mesh * (deltad - de * turns_d)
+        } else {
+            0.0
+        };
+        powers.parametric += 0.5 * dk * turns_d * fe * fe - (k * fe + damper) * de * turns_d;
 
         // With a rigid seat the constraint torque follows from the accelerations
         // (`Vehicle::rhs_part`); here it is the restraint's.
@@ -126,11 +156,12 @@ impl Drive {
         let (r, p, g) = (dof::rotor(j), dof::pinion(j), dof::gear(j));
         let tw = q[r] - q[p];
         let (delta, turns) = self.mesh(j, q);
-        let (fe, _) = self.engagement(delta);
+        let (k, _, e, _) = self.stiffness_and_error(j, turns);
+        let (fe, _) = self.engagement(delta - e);
         let tg = q[g] - q[dof::wheelset(j) + 4];
         [
             0.5 * self.k_c * tw * tw,
-            0.5 * self.gear.k_mean * self.gear.shape(turns) * fe * fe,
+            0.5 * k * fe * fe,
             if self.rigid_seat {
                 0.0
             } else {

@@ -23,6 +23,7 @@ pub mod dof;
 pub mod drive;
 pub mod dynamics;
 pub mod elements;
+pub mod excitation;
 pub mod gear;
 pub mod hertz;
 pub mod integrators;

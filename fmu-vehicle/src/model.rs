@@ -219,6 +219,17 @@ impl fmi_core::Model for MotorCar {
 
     fn initialize(v: &mut Values, _start_time: f64, _ctx: &Context) -> Result<Self, ModelError> {
         let veh = build(v)?;
+        let x = &veh.drive.excitation[0];
+        v[R::te_mesh] = x.mesh[0];
+        let grade = v[I::te_grade];
+        let f_pt = |d: f64| {
+            if grade > 0 {
+                crate::excitation::Tolerances::iso1328(grade, d, v[R::m_n]).f_pt
+            } else {
+                0.0
+            }
+        };
+        (v[R::f_pt_p], v[R::f_pt_g]) = (f_pt(veh.drive.gear.d1), f_pt(veh.drive.gear.d2));
         let mut y = vec![0.0; NY];
         running_state(&veh, v[R::v0], &mut y);
         let mut car = MotorCar {

@@ -8,6 +8,7 @@ use crate::dof::{self, NQ};
 use crate::drive::Drive;
 use crate::dynamics::Vehicle;
 use crate::elements::{Attach, Bilinear, Element, Law, Slot};
+use crate::excitation::{Excitation, Fault, Tolerances, Wheel, tooth_positions};
 use crate::gear::{Gear, GearTable};
 use crate::hertz::hertz;
 use crate::integrators::MIN_CREEP_STEP;
@@ -391,8 +392,56 @@ fn contact(v: &Values, st: &Statics) -> Contact {
     }
 }
 
+/// Each pair's excitations: its transmission error from the accuracy grade, run-out, and
+/// the tooth fault on the pair of `fault_drive` ([`crate::excitation`]).
+pub fn excitations(v: &Values, gear: &Gear) -> [Excitation; 4] {
+    let (zp, zg) = (v[R::z_p], v[R::z_g]);
+    let grade = v[I::te_grade];
+    let tolerances = (grade > 0).then(|| {
+        [
+            Tolerances::iso1328(grade, gear.d1, v[R::m_n]),
+            Tolerances::iso1328(grade, gear.d2, v[R::m_n]),
+        ]
+    });
+    let fault = (v[R::fault_k_loss] > 0.0 || v[R::fault_depth] > 0.0).then(|| Fault {
+        wheel: if v[I::fault_wheel] == 1 {
+            Wheel::Pinion
+        } else {
+            Wheel::Gear
+        },
+        stiffness_loss: v[R::fault_k_loss],
+        depth: v[R::fault_depth],
+    });
+    std::array::from_fn(|j| {
+        let seed = (v[I::te_seed] as u64 + j as u64) * 2;
+        let (mesh, pitch) = match &tolerances {
+            Some(t) => {
+                let a1 = 0.5 * t[0].f_fa.hypot(t[1].f_fa);
+                (
+                    [a1, a1 / 2.0, a1 / 4.0],
+                    [
+                        tooth_positions(zp as usize, &t[0], seed),
+                        tooth_positions(zg as usize, &t[1], seed + 1),
+                    ],
+                )
+            }
+            None => ([0.0; 3], [Vec::new(), Vec::new()]),
+        };
+        Excitation {
+            z_pinion: zp,
+            z_gear: zg,
+            mesh,
+            pitch,
+            runout: [v[R::runout_p], v[R::runout_g]],
+            fault: fault.clone().filter(|_| j as i32 + 1 == v[I::fault_drive]),
+            contact_cycles: gear.eps_alpha + gear.eps_beta,
+        }
+    })
+}
+
 fn drive(v: &Values, gear: Gear) -> Drive {
     Drive {
+        excitation: excitations(v, &gear),
         gear,
         z_pinion: v[R::z_p],
         c_mesh: v[R::c_mesh],
@@ -455,6 +504,17 @@ pub fn build(v: &Values) -> Result<Vehicle, ModelError> {
     primary_suspension(v, &st, &geo, &mut el);
     secondary_suspension(v, &st, &geo, &mut el);
     let contact = contact(v, &st);
+    let toothed = v[I::te_grade] > 0 || v[R::fault_k_loss] > 0.0 || v[R::fault_depth] > 0.0;
+    if let Some((name, z)) = [("z_p", v[R::z_p]), ("z_g", v[R::z_g])]
+        .into_iter()
+        .find(|(_, z)| toothed && z.fract() != 0.0)
+    {
+        return Err(ModelError::Parameter {
+            name,
+            value: fmi_core::error::show(z),
+            expected: "a whole number of teeth with te_grade > 0 or a tooth fault".into(),
+        });
+    }
     let drive = drive(v, gear);
     let weights = weights(v, &st);
     // Eq. (15) with v in m/s: w = a + b (3.6 v) + c (3.6 v)².

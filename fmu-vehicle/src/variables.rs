@@ -243,10 +243,21 @@ fmi_core::variable_table! { real: pub enum R, pub static REALS {
     P_motors => V::output("P_motors", "W", "Power of the four motor torques T_m*omega_m, W, positive = motoring").display("kW"),
     E_mech => V::output("E_mech", "J", "Mechanical energy of the car: kinetic + gravity + elastic, J, relative to the initial state").display("kJ"),
     W_net => V::output("W_net", "J", "Integral of motor and resistance power minus all dissipation since initialisation, J (E_mech - E_mech(0) - W_net is the energy residual)").display("kJ"),
+    runout_p => non_negative(V::parameter("runout_p", 0.0, "m", "Eccentricity of each pinion on the line of action (half its radial run-out), exciting the mesh once per pinion revolution; 0 = none. [E] ISO 1328-2 run-out tolerance F_r = 0.8 F_p").display("um")),
+    runout_g => non_negative(V::parameter("runout_g", 0.0, "m", "Eccentricity of each gear on the line of action (half its radial run-out), exciting the mesh once per gear revolution; 0 = none. [E] ISO 1328-2 run-out tolerance F_r = 0.8 F_p").display("um")),
+    fault_k_loss => V::parameter("fault_k_loss", 0.0, "1", "Tooth fault (a crack) on tooth 0 of the wheel fault_wheel of drive fault_drive: fraction of the mesh stiffness lost at its peak while that tooth is in contact (sin^2 window over the total contact ratio); 0 = none. [E]").range(0.0, 0.9),
+    fault_depth => V::parameter("fault_depth", 0.0, "m", "Tooth fault (a spall) on the same tooth: profile deviation at its peak, added to the transmission error while it is in contact; 0 = none. [E]").display("um").range(0.0, 0.001),
+    te_mesh => V::calculated_parameter("te_mesh", "m", "Amplitude of the static transmission error at the mesh frequency from te_grade: half the quadrature sum of the two wheels' ISO 1328-1 profile form tolerances f_fa, m (its 2nd and 3rd harmonics are 1/2 and 1/4 of it)").display("um"),
+    f_pt_p => V::calculated_parameter("f_pt_p", "m", "ISO 1328-1 single pitch tolerance of the pinion at te_grade, m (0 with te_grade = 0)").display("um"),
+    f_pt_g => V::calculated_parameter("f_pt_g", "m", "ISO 1328-1 single pitch tolerance of the gear at te_grade, m (0 with te_grade = 0)").display("um"),
 } }
 
 fmi_core::variable_table! { integer: pub enum I, pub static INTEGERS {
     multirate => V::integer_parameter("multirate", 0, "Integrator: 0 = single-rate RK4 of all 66 DOF at h_int; 1 = multirate RK4 (drive trains at h_int, everything else at 2 h_int, contact torque on the spins linearised over the slow step: faster with gear_seat = 0, first-order accurate in the coupling; a communication step shorter than 2 h_int is stepped single-rate). [E]").range(0.0, 1.0),
     gear_seat => V::integer_parameter("gear_seat", 1, "How each gear sits on its axle: 1 = rigidly (a constraint: the gear turns with its wheelset, whose spin inertia includes the gear's; T_gear_axle is the constraint torque; k_gw and c_gw are not used; the gear keeps its coordinate, so the state has the paper's 66 coordinates with 62 independent); 0 = through the torsional restraint k_gw, c_gw, whose 5 kHz mode only holds the gear on its axle and needs h_int <= 5e-5 s. [E] the press fit is stiff: the two differ by about 1e-3 in mesh force and under 1e-6 in car speed").range(0.0, 1.0),
     adhesion => V::integer_parameter("adhesion", 0, "Rail condition of the Polach creep law: 0 = dry, 1 = wet. [M] Polach 2005 parameter sets").range(0.0, 1.0),
+    te_grade => V::integer_parameter("te_grade", 0, "ISO 1328-1 accuracy grade of the pinion and the gear of each pair (1 = finest, 12 = coarsest), setting the unloaded static transmission error: profile form deviations as a harmonic series at the mesh frequency and single pitch deviations tooth by tooth, at their tolerances; 0 = ideal gears without transmission error (the paper models none). [S] ISO 1328-1:1995 tolerance formulas").range(0.0, 12.0),
+    te_seed => V::integer_parameter("te_seed", 1, "Seed of the single pitch deviations (drive k uses te_seed + k). [E]").range(1.0, 1000000.0),
+    fault_drive => V::integer_parameter("fault_drive", 1, "Drive (1-4) whose pair carries the tooth fault of fault_k_loss and fault_depth. [E]").range(1.0, 4.0),
+    fault_wheel => V::integer_parameter("fault_wheel", 2, "Wheel of the tooth fault: 1 = pinion, 2 = gear. [E]").range(1.0, 2.0),
 } }

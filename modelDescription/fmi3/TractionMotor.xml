@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="TractionMotor" instantiationToken="{5bea0357-0611-e922-5807-52dc451466eb}" description="High-speed train traction motor: dq induction machine (Eqs. 4-7), two-level VSI (U0..U7, Eq. 8), direct torque control with speed PI (Eqs. 13-14), grid power (Eq. 12)" author="The traction-drive-fmu developers" version="0.1.0" copyright="Copyright (c) 2026 The traction-drive-fmu developers" license="MIT OR Apache-2.0 (LICENSE-MIT, LICENSE-APACHE); third-party licences in documentation/licenses/" generationTool="traction-drive-fmu fmi3 export layer 0.1.0 (Rust)" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="TractionMotor" instantiationToken="{719a5c60-6ab4-42fe-d998-f17e6c75dcc9}" description="High-speed train traction motor: dq induction machine (Eqs. 4-7), two-level VSI (U0..U7, Eq. 8), direct torque control with speed PI (Eqs. 13-14), grid power (Eq. 12)" author="The traction-drive-fmu developers" version="0.1.0" copyright="Copyright (c) 2026 The traction-drive-fmu developers" license="MIT OR Apache-2.0 (LICENSE-MIT, LICENSE-APACHE); third-party licences in documentation/licenses/" generationTool="traction-drive-fmu fmi3 export layer 0.1.0 (Rust)" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="TractionMotor" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -130,6 +130,9 @@
     <Float64 name="P_dc" valueReference="60" description="Electrical power into the machine u.i (= inverter DC-side power for a lossless inverter) averaged over the last step, W, positive = motoring" causality="output" variability="continuous" initial="calculated" unit="W" displayUnit="kW"/>
     <Float64 name="P_loss" valueReference="61" description="Stator and rotor copper losses averaged over the last step, W" causality="output" variability="continuous" initial="calculated" unit="W" displayUnit="kW"/>
     <Float64 name="P_grid" valueReference="62" description="Catenary power by Eq. (12) for n_grid_motors motors like this one plus the auxiliary load, W, positive = drawn (P_F), negative = fed back (-P_B)" causality="output" variability="continuous" initial="calculated" unit="W" displayUnit="kW"/>
+    <Float64 name="i_rr_a" valueReference="63" description="Rotor current of phase a in rotor coordinates (the current in the rotor&apos;s own phase a, referred to the stator&apos;s turns; at the slip frequency in steady state), A" causality="output" variability="continuous" initial="calculated" unit="A"/>
+    <Float64 name="i_rr_b" valueReference="64" description="Rotor current of phase b in rotor coordinates, referred to the stator, A" causality="output" variability="continuous" initial="calculated" unit="A"/>
+    <Float64 name="i_rr_c" valueReference="65" description="Rotor current of phase c in rotor coordinates, referred to the stator, A" causality="output" variability="continuous" initial="calculated" unit="A"/>
     <Int32 name="n_p" valueReference="100000" description="Number of pole pairs. [P] 49 Hz stator = 2 x 24.5 Hz pinion rotation" causality="parameter" variability="fixed" initial="exact" min="1" max="20" start="2"/>
     <Int32 name="control_mode" valueReference="100001" description="0 = speed control (speed PI on omega_ref - omega_m gives T_ref; [P] the paper&apos;s mode), 1 = torque control (T_ref = T_ref_in)" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0"/>
     <Int32 name="n_grid_motors" valueReference="100002" description="Number of motors in Eq. (12): the &apos;16&apos; read as 4 motor cars x 4 motors of an 8-car train, applied to braking too. [P]/[E]" causality="parameter" variability="fixed" initial="exact" min="1" max="1000" start="16"/>
@@ -170,6 +173,9 @@
     <Output valueReference="60" dependencies="" dependenciesKind=""/>
     <Output valueReference="61" dependencies="" dependenciesKind=""/>
     <Output valueReference="62" dependencies="" dependenciesKind=""/>
+    <Output valueReference="63" dependencies="" dependenciesKind=""/>
+    <Output valueReference="64" dependencies="" dependenciesKind=""/>
+    <Output valueReference="65" dependencies="" dependenciesKind=""/>
     <Output valueReference="100003" dependencies="" dependenciesKind=""/>
     <Output valueReference="100004" dependencies="" dependenciesKind=""/>
     <Output valueReference="100005" dependencies="" dependenciesKind=""/>
@@ -207,6 +213,9 @@
     <InitialUnknown valueReference="60" dependencies="" dependenciesKind=""/>
     <InitialUnknown valueReference="61" dependencies="" dependenciesKind=""/>
     <InitialUnknown valueReference="62" dependencies="29 30" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="63" dependencies="" dependenciesKind=""/>
+    <InitialUnknown valueReference="64" dependencies="" dependenciesKind=""/>
+    <InitialUnknown valueReference="65" dependencies="" dependenciesKind=""/>
     <InitialUnknown valueReference="100003" dependencies="" dependenciesKind=""/>
     <InitialUnknown valueReference="100004" dependencies="" dependenciesKind=""/>
     <InitialUnknown valueReference="100005" dependencies="" dependenciesKind=""/>

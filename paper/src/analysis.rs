@@ -115,11 +115,12 @@ pub fn welch(x: &[f64], dt: f64, seg: usize) -> (f64, Vec<f64>) {
 /// that noise alone cannot pass: on the Welch spectrum of 1 s segments (1 Hz bins, averaged
 /// so that the noise floor is steady), the largest amplitude within ±`tol` Hz of `f`, and
 /// its ratio to the median of the same statistic (the largest in a ±`tol` window) on the
-/// windows tiling `f` ± 15 % outside ±2·`tol`. Noise of any level gives a ratio of about 1;
+/// windows tiling `f` ± 15 % (at least ± [`MIN_AROUND`]) outside ±2·`tol`. Noise of any level gives a ratio of about 1;
 /// a line gives its amplitude over the floor. Returns (amplitude, ratio), or why there is
 /// none: a window `f` ± `tol` that is not within the spectrum (0 to the Nyquist
 /// frequency), or no neighbourhood window that fits (`f` below about 10·(2·`tol` + 1 Hz)).
 pub fn line(x: &[f64], dt: f64, f: f64, tol: f64) -> Result<(f64, f64), String> {
+    let around_span = (0.15 * f).max(MIN_AROUND);
     let (df, amps) = welch(x, dt, (1.0 / dt).round() as usize);
     let nyquist = df * (amps.len() - 1) as f64;
     let inside = |c: f64| c - tol >= 0.0 && c + tol <= nyquist;
@@ -136,7 +137,7 @@ pub fn line(x: &[f64], dt: f64, f: f64, tol: f64) -> Result<(f64, f64), String> 
     let step = 2.0 * tol + df;
     let mut around = Vec::new();
     let mut k = 2.0;
-    while k * step + tol <= 0.15 * f {
+    while k * step + tol <= around_span {
         for c in [f - k * step, f + k * step] {
             if inside(c) {
                 around.push(largest(c));
@@ -146,7 +147,7 @@ pub fn line(x: &[f64], dt: f64, f: f64, tol: f64) -> Result<(f64, f64), String> 
     }
     if around.is_empty() {
         return Err(format!(
-            "no ±{tol} Hz window for the noise around {f} Hz fits within ±15 % of it (too low a frequency)"
+            "no ±{tol} Hz window for the noise around {f} Hz fits within ±{around_span:.1} Hz of it (too low a frequency)"
         ));
     }
     around.sort_by(f64::total_cmp);
@@ -154,6 +155,10 @@ pub fn line(x: &[f64], dt: f64, f: f64, tol: f64) -> Result<(f64, f64), String> 
     let top = largest(f);
     Ok((top, top / floor.max(f64::MIN_POSITIVE)))
 }
+
+/// The least half width of the neighbourhood [`line()`] reads the noise in, Hz: a line at
+/// 10 Hz (a gear's rotation) has its noise read within ±6 Hz, not ±1.5 Hz.
+pub const MIN_AROUND: f64 = 6.0;
 
 /// The ratio of [`line()`], NaN where there is none.
 pub fn peak_ratio(x: &[f64], dt: f64, f: f64, tol: f64) -> f64 {

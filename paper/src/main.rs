@@ -27,6 +27,9 @@ enum Command {
     Report { dir: PathBuf },
     /// Figures and report.md of a `scenarios/high-speed.toml` run in DIR.
     HighSpeedReport { dir: PathBuf },
+    /// report.md of a `scenarios/gear-fault.toml` run in DIR: the gears' lines in the
+    /// stator current and the mesh force, healthy against faulty.
+    GearFault { dir: PathBuf },
     /// The motor's torque-speed envelope: CSV and figure.
     Envelope {
         /// The TractionMotor FMU.
@@ -68,6 +71,13 @@ fn report(dir: &Path) -> Result<(), Error> {
         paper::report::Expected::parse(paper::report::EXPECTED).map_err(Error::Expected)?;
     let md = paper::report::paper_cycle(dir, &expected, &figures)?;
     write_report(dir, &md, &figures)
+}
+
+fn gear_fault(dir: &Path) -> Result<(), Error> {
+    let md = paper::gear_fault::report(dir)?;
+    out!("{md}");
+    out!("wrote {}\n", dir.join("report.md").display());
+    Ok(())
 }
 
 fn high_speed_report(dir: &Path) -> Result<(), Error> {
@@ -166,6 +176,7 @@ fn main() -> ExitCode {
     let result = match &cli.command {
         Command::Report { dir } => report(dir),
         Command::HighSpeedReport { dir } => high_speed_report(dir),
+        Command::GearFault { dir } => gear_fault(dir),
         Command::Envelope {
             fmu,
             output_dir,

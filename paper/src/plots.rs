@@ -341,7 +341,8 @@ pub fn paper_cycle(dir: &Path) -> Result<Vec<PathBuf>> {
     out.push(p);
     for (who, fig, zoom_fig, rms_fig, spec) in [
         ("s", "09", "10", "11", true),
-        ("r", "15", "16", "17", false),
+        // Rotor currents in rotor coordinates (at the slip frequency), as the paper's.
+        ("rr", "15", "16", "17", false),
     ] {
         let cols: Vec<&[f64]> = ["a", "b", "c"]
             .iter()

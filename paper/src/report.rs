@@ -35,27 +35,41 @@ pub struct Quantity {
     pub figure: String,
     pub unit: String,
     pub band: [f64; 2],
+    /// The precision the paper's value can be read to, which the band follows.
+    pub reading: String,
     pub basis: Basis,
-    /// Which parameter was chosen to give the figure (for `basis = "set"`).
+    /// The parameters (`instance.parameter` of `parameters.csv`) the value follows from or
+    /// was fitted with, for construction and calibrated rows.
+    #[serde(default)]
+    pub parameters: Vec<String>,
+    /// How the value follows from them, or what they were fitted to.
     #[serde(default)]
     pub reason: Option<String>,
     pub measure: Measure,
     pub window: Window,
 }
 
-/// Whether our value is a prediction, or a parameter was chosen to give it.
+/// What our value rests on.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Basis {
-    Set,
+    /// It follows from a chosen parameter or the kinematics: agreement shows the choice
+    /// holds, nothing more.
+    Construction,
+    /// A parameter was fitted to this very figure.
+    Calibrated,
+    /// It emerges from the model.
     Prediction,
 }
 
 impl Basis {
+    const ALL: [Basis; 3] = [Basis::Prediction, Basis::Calibrated, Basis::Construction];
+
     fn text(self) -> &'static str {
         match self {
-            Basis::Set => "set",
-            Basis::Prediction => "prediction",
+            Basis::Construction => "by construction",
+            Basis::Calibrated => "calibrated",
+            Basis::Prediction => "predicted",
         }
     }
 }
@@ -144,9 +158,33 @@ impl Expected {
                     q.name
                 ));
             }
-            if q.basis == Basis::Set && q.reason.is_none() {
+            match (q.basis, q.parameters.is_empty(), &q.reason) {
+                (Basis::Prediction, true, None) => {}
+                (Basis::Prediction, ..) => {
+                    return Err(format!(
+                        "'{}': a prediction names no parameters and no reason: it rests on none",
+                        q.name
+                    ));
+                }
+                (_, false, Some(_)) => {
+                    if let Some(p) = q.parameters.iter().find(|p| !p.contains('.')) {
+                        return Err(format!(
+                            "'{}': parameter '{p}' is not instance.parameter",
+                            q.name
+                        ));
+                    }
+                }
+                (b, ..) => {
+                    return Err(format!(
+                        "'{}': a {} row names the parameters it rests on and the reason",
+                        q.name,
+                        b.text()
+                    ));
+                }
+            }
+            if q.reading.trim().is_empty() {
                 return Err(format!(
-                    "'{}': a quantity set by a parameter says which (reason)",
+                    "'{}': the band needs its reading (the precision of the paper's value)",
                     q.name
                 ));
             }
@@ -312,6 +350,15 @@ impl Row<'_> {
     }
 }
 
+/// A parameter's value as a row shows it: exponent form for the very small or large.
+fn shown(x: f64) -> String {
+    if x != 0.0 && !(1e-3..1e6).contains(&x.abs()) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}
+
 fn band_text(q: &Quantity) -> String {
     let [lo, hi] = q.band;
     let hi = if hi.is_infinite() {
@@ -368,15 +415,52 @@ pub fn paper_cycle(dir: &Path, expected: &Expected, figures: &[PathBuf]) -> Resu
         .iter()
         .map(|(n, t)| format!("{n} at {t:.2} s"))
         .collect();
+    let measured: Vec<&Row> = rows.iter().filter(|r| r.value.is_some()).collect();
+    let within = measured.iter().filter(|r| r.ok() == Some(true)).count();
+    let count = |b: Basis| {
+        let of: Vec<&&Row> = measured.iter().filter(|r| r.q.basis == b).collect();
+        let ok = of.iter().filter(|r| r.ok() == Some(true)).count();
+        (ok, of.len())
+    };
     let _ = writeln!(
         md,
-        "Computed by `paper report` from the run in this folder against `paper/expected.toml` (phases: {}; end {end:.2} s). Basis: **set** where a parameter was chosen to give the paper's figure (no prediction: the reason says which), **prediction** otherwise.\n",
+        "Computed by `paper report` from the run in this folder against `paper/expected.toml` (phases: {}; end {end:.2} s). Each row says what our value rests on: **predicted** (it emerges from the model), **calibrated** (a parameter, named with its value in this run, was fitted to this very figure) or **by construction** (it follows from a chosen parameter or the kinematics: agreement shows the choice holds, nothing more). Each band is the paper's value to the precision its statement and figure can be read to ([how each was read](#how-the-bands-were-read)).\n",
         starts.join(", ")
+    );
+    let counts: Vec<String> = Basis::ALL
+        .iter()
+        .map(|&b| {
+            let (ok, n) = count(b);
+            format!("{} {ok} of {n}", b.text())
+        })
+        .collect();
+    let (ok, n) = count(Basis::Prediction);
+    let _ = writeln!(
+        md,
+        "**{ok} of the {n} predicted quantities are within their band.** Within their band by basis: {}; {within} of {} quantities within their band in all.{}\n",
+        counts.join(", "),
+        measured.len(),
+        if measured.len() < rows.len() {
+            format!(
+                " {} not in this run or not measured.",
+                rows.len() - measured.len()
+            )
+        } else {
+            String::new()
+        }
     );
     let _ = writeln!(
         md,
         "| quantity | paper | ours | band | within | basis |\n|---|---|---|---|---|---|"
     );
+    let parameter = |name: &str| match &run.parameters {
+        Ok(p) => p
+            .get(name)
+            .map_or(format!("{name} (not in parameters.csv)"), |x| {
+                format!("{name} = {}", shown(*x))
+            }),
+        Err(_) => name.to_string(),
+    };
     for r in &rows {
         let (ours, ok) = match (r.value, r.ok(), &r.unmeasured) {
             (Some(v), Some(ok), _) => (
@@ -389,9 +473,20 @@ pub fn paper_cycle(dir: &Path, expected: &Expected, figures: &[PathBuf]) -> Resu
                 "—",
             ),
         };
-        let basis = match (&r.q.basis, &r.q.reason) {
-            (Basis::Set, Some(why)) => format!("set: {why}"),
-            (b, _) => b.text().to_string(),
+        let named: Vec<String> = r.q.parameters.iter().map(|p| parameter(p)).collect();
+        let basis = match (r.q.basis, &r.q.reason) {
+            (Basis::Prediction, _) => "predicted".to_string(),
+            (Basis::Calibrated, Some(why)) => format!(
+                "calibrated: {} fitted to {} ({why})",
+                named.join(", "),
+                r.q.figure
+            ),
+            (b, why) => format!(
+                "{}: {} ({})",
+                b.text(),
+                why.clone().unwrap_or_default(),
+                named.join(", ")
+            ),
         };
         let _ = writeln!(
             md,
@@ -422,32 +517,15 @@ pub fn paper_cycle(dir: &Path, expected: &Expected, figures: &[PathBuf]) -> Resu
             c.basis.text()
         );
     }
-    let measured: Vec<&Row> = rows.iter().filter(|r| r.value.is_some()).collect();
-    let within = measured.iter().filter(|r| r.ok() == Some(true)).count();
-    let predictions = measured
-        .iter()
-        .filter(|r| r.q.basis == Basis::Prediction)
-        .count();
-    let predicted_within = measured
-        .iter()
-        .filter(|r| r.q.basis == Basis::Prediction && r.ok() == Some(true))
-        .count();
-    let _ = writeln!(
-        md,
-        "\n{within} of {} quantities within their band ({predicted_within} of the {predictions} predictions; the other {} rows were set by a parameter).{}",
-        measured.len(),
-        measured.len() - predictions,
-        if measured.len() < rows.len() {
-            format!(
-                " {} not in this run or not measured.",
-                rows.len() - measured.len()
-            )
-        } else {
-            String::new()
-        }
-    );
+    let _ = writeln!(md, "\n### How the bands were read\n");
+    for q in &expected.quantity {
+        let _ = writeln!(md, "- {}: {} → {}.", q.name, q.reading, band_text(q));
+    }
+    let _ = writeln!(md);
     mesh_section(&mut md, &run, expected)?;
+    rotor_frame_section(&mut md, &run);
     grid_section(&mut md, &run)?;
+    inconsistencies_section(&mut md, &run);
     let sums = Table::read(&dir.join("run.csv"))?;
     let (sim, wall, fmus) = (
         sums.col("simulated")?[0],
@@ -510,24 +588,175 @@ fn mesh_section(md: &mut String, run: &Run, expected: &Expected) -> Result<()> {
     Ok(())
 }
 
-/// The catenary power of Eq. (12) in each phase the run has.
+/// The catenary power in each phase the run has, two ways: Eq. (12) as the paper writes it,
+/// from the motor's mechanical power with the drive, motor and converter efficiencies
+/// (`motor1.P_grid`), and from the motor's own electrical input `P_dc` (its losses are
+/// modelled, so only the drive and converter efficiencies apply).
 fn grid_section(md: &mut String, run: &Run) -> Result<()> {
     let Ok((t, p)) = run.series("motor1.P_grid") else {
         return Ok(());
     };
-    let _ = writeln!(md, "\n## Grid power, Eq. (12)\n");
+    let dc = run.series("motor1.P_dc").ok();
+    let get = |name: &str| {
+        run.parameters
+            .as_ref()
+            .ok()
+            .and_then(|p| p.get(&format!("motor1.{name}")).copied())
+    };
+    let grid = match (
+        dc,
+        get("eta_g"),
+        get("eta_i"),
+        get("eta_M"),
+        get("S_aux"),
+        get("cos_phi_aux"),
+        get("n_grid_motors"),
+    ) {
+        (Some(dc), Some(eta_g), Some(eta_i), Some(eta_m), Some(s_aux), Some(cos), Some(n)) => {
+            Some((dc, eta_g * eta_i, eta_m, s_aux * cos, n))
+        }
+        _ => None,
+    };
+    let _ = writeln!(md, "\n## Grid power, Eq. (12), two ways\n");
     let _ = writeln!(
         md,
-        "Catenary power for the motors Eq. (12) counts (`n_grid_motors`) like motor 1, plus the auxiliary load (positive = drawn), mean over each phase after its first second:\n"
+        "Catenary power for the motors Eq. (12) counts (`n_grid_motors`) like motor 1, plus the auxiliary load (positive = drawn), mean over each phase after its first second. **Eq. (12)** as the paper writes it: P = n·P_M/(η_g η_M η_i) + S_aux cos φ_aux drawn, n·P_M·η_g η_M η_i − S_aux cos φ_aux fed back, P_M the motor's mechanical power. **From P_dc**: the same with the motor's electrical input P_dc in place of P_M/η_M: the model computes the machine's copper losses itself, so only the drive and converter efficiencies η_g η_i apply, and the motor's efficiency is whatever the model gives (its last column).\n"
     );
+    let _ = writeln!(
+        md,
+        "| phase | Eq. (12) | from P_dc | from P_dc − Eq. (12) | motor efficiency P_M/P_dc (motoring) or P_dc/P_M (generating) |\n|---|---|---|---|---|"
+    );
+    let p_mech = run.series("motor1.P_mech").ok();
     for (k, (name, start)) in run.phases.iter().enumerate() {
         let end = run.phases.get(k + 1).map_or(run.end, |p| p.1);
         let r = window(t, start + 1.0, end);
-        if !r.is_empty() {
-            let _ = writeln!(md, "- {name}: {:.0} kW", mean(&p[r]) / 1e3);
+        if r.is_empty() {
+            continue;
         }
+        let eq12 = mean(&p[r.clone()]);
+        let (from_dc, efficiency) = match (&grid, &p_mech) {
+            (Some(((_, pdc), eta, _, aux, n)), Some((_, pm))) => {
+                let pdc = mean(&pdc[r.clone()]);
+                let pm = mean(&pm[r.clone()]);
+                let drawn = if pdc >= 0.0 {
+                    n * pdc / eta
+                } else {
+                    n * pdc * eta
+                };
+                let efficiency = if pdc >= 0.0 { pm / pdc } else { pdc / pm };
+                (Some(drawn + aux), Some(efficiency))
+            }
+            _ => (None, None),
+        };
+        let kw = |x: Option<f64>| x.map_or("—".to_string(), |x| format!("{:.0} kW", x / 1e3));
+        let _ = writeln!(
+            md,
+            "| {name} | {} | {} | {} | {} |",
+            kw(Some(eq12)),
+            kw(from_dc),
+            from_dc.map_or("—".to_string(), |x| format!(
+                "{:.0} kW ({:+.1} %)",
+                (x - eq12) / 1e3,
+                100.0 * (x - eq12) / eq12.abs()
+            )),
+            efficiency.map_or("—".to_string(), |e| format!("{e:.3}"))
+        );
+    }
+    if let Some((_, _, eta_m, ..)) = grid {
+        let _ = writeln!(
+            md,
+            "\nThe two differ by how far the model's own motor efficiency (last column: what its copper losses leave; it has no iron, friction or stray losses) is from the paper's η_M = {eta_m}, which Eq. (12) applies whatever the load. Where the model's efficiency is the lower, Eq. (12) underestimates the power drawn and overestimates the power fed back; at constant speed the motor delivers little power, its magnetising current's losses are a large share of it, and the auxiliary load S_aux cos φ_aux, the same in both, dominates the catenary power."
+        );
     }
     Ok(())
+}
+
+/// The rotor currents in rotor coordinates (`motor1.i_rr_a`, as Figs. 15–17 show them):
+/// their frequency in each phase against the slip frequency of the run (`motor1.f_slip`)
+/// and the stator's.
+fn rotor_frame_section(md: &mut String, run: &Run) {
+    let (Ok((t, x)), Ok((ts, slip)), Ok((_, fs))) = (
+        run.series("motor1.i_rr_a"),
+        run.series("motor1.f_slip"),
+        run.series("motor1.f_s"),
+    ) else {
+        return;
+    };
+    let Ok(dt) = run.step("motor1.i_rr_a") else {
+        return;
+    };
+    let _ = writeln!(
+        md,
+        "\n## Rotor currents in rotor coordinates\n\nFigs. 15–17 show the rotor currents as the rotor's own phases carry them (`i_rr_a/b/c`): at the slip frequency, well below the stator's. Per phase, from its third second on: the frequency of `i_rr_a` (its crossings of its mean after a 50 ms moving average; none where the phase holds less than a period) against the mean slip frequency the motor reports (`f_slip`, f_s − n_p f_r) and the stator frequency.\n\n| phase | rotor current frequency | slip frequency | stator frequency |\n|---|---|---|---|"
+    );
+    for (k, (name, start)) in run.phases.iter().enumerate() {
+        let end = run.phases.get(k + 1).map_or(run.end, |p| p.1);
+        let r = window(t, start + 2.0, end);
+        let rs = window(ts, start + 2.0, end);
+        if r.len() < 4 || rs.is_empty() {
+            continue;
+        }
+        let f_rotor = crossing_frequency(&x[r.clone()], dt);
+        let _ = writeln!(
+            md,
+            "| {name} | {} | {:.2} Hz | {:.2} Hz |",
+            f_rotor.map_or("— (no full period)".to_string(), |f| format!("{f:.2} Hz")),
+            mean(&slip[rs.clone()]).abs(),
+            mean(&fs[rs]).abs()
+        );
+    }
+}
+
+/// The frequency of `x` from its rising crossings of its mean after a 50 ms moving
+/// average, with a hysteresis of half its RMS about it so that the ripple cannot add
+/// crossings (between the first and the last); `None` without two of them.
+fn crossing_frequency(x: &[f64], dt: f64) -> Option<f64> {
+    // A 50 ms moving average first: the switching and torque-band ripple ride on the slip
+    // frequency's few hertz.
+    let n = ((0.05 / dt).round() as usize).clamp(1, x.len());
+    let mut sum: f64 = x[..n].iter().sum();
+    let mut smooth = vec![sum / n as f64];
+    for k in n..x.len() {
+        sum += x[k] - x[k - n];
+        smooth.push(sum / n as f64);
+    }
+    let x = &smooth[..];
+    let m = mean(x);
+    let band = 0.5 * (x.iter().map(|v| (v - m).powi(2)).sum::<f64>() / x.len() as f64).sqrt();
+    let (mut armed, mut rising) = (false, Vec::new());
+    for (k, w) in x.windows(2).enumerate() {
+        if w[1] < m - band {
+            armed = true;
+        } else if armed && w[0] < m + band && w[1] >= m + band {
+            armed = false;
+            rising.push((k as f64 + (m + band - w[0]) / (w[1] - w[0])) * dt);
+        }
+    }
+    match rising.as_slice() {
+        [first, .., last] => Some((rising.len() - 1) as f64 / (last - first)),
+        _ => None,
+    }
+}
+
+/// Where the paper's own numbers disagree, and what we took.
+fn inconsistencies_section(md: &mut String, run: &Run) {
+    let _ = writeln!(md, "\n## Where the paper disagrees with itself\n");
+    let start = |name: &str| run.phases.iter().find(|(n, _)| n == name).map(|p| p.1);
+    let braking = start("braking");
+    let settled = start("constant 40 km/h");
+    let timing = match (braking, settled) {
+        (Some(b), Some(s)) => {
+            format!(" In this run braking starts at {b:.1} s and 40 km/h is reached at {s:.1} s.")
+        }
+        _ => String::new(),
+    };
+    let _ = writeln!(
+        md,
+        "- **\"stable at around 63 s\"** (Sec. 3, after braking): 100 km/h is reached at 29.3 s and held for 50 s, so braking cannot begin before 79.3 s, and a stable 40 km/h follows it, not 63 s. We take the cycle as the text describes its phases (29.3 s of traction, 50 s at 100 km/h, braking to 40 km/h, 100 s at 40 km/h) and read 63 s as the braking phase's end measured from another origin or a slip of the pen.{timing}\n\
+         - **\"153 r/s\" and \"60 r/s\"**: in revolutions per second the car would run at 600 km/h; only rad/s gives 100 and 40 km/h with the gear ratio and a wheel. We take rad/s.\n\
+         - **The \"16\" of Eq. (12)** multiplies the traction line only. We read it as the 16 motors of an 8-car train (4 motor cars × 4) and apply it to braking too (`n_grid_motors`).\n\
+         - **100 km/h at 153.7 rad/s** needs a 0.86 m wheel with the gear ratio 69/29, which the paper does not give. We take r0 = 0.43 m; the reference of 153 rad/s then gives 99.5 km/h, so our traction phase ends at 99 km/h."
+    );
 }
 
 #[cfg(test)]
@@ -535,19 +764,43 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_shipped_table_has_the_papers_21_quantities_and_says_what_was_set() {
+    fn the_shipped_table_has_the_papers_21_quantities_and_says_what_each_rests_on() {
         let e = Expected::parse(EXPECTED).unwrap();
         assert_eq!(e.quantity.len(), 21);
         assert_eq!(e.comparison.len(), 1);
-        let set = e.quantity.iter().filter(|q| q.basis == Basis::Set).count();
-        assert!(set > 0 && set < 21);
+        for b in Basis::ALL {
+            assert!(e.quantity.iter().any(|q| q.basis == b), "no {b:?} row");
+        }
+        // At least six motor and DTC parameters were fitted to the paper's figures.
+        let mut fitted: Vec<&String> = e
+            .quantity
+            .iter()
+            .filter(|q| q.basis == Basis::Calibrated)
+            .flat_map(|q| &q.parameters)
+            .collect();
+        fitted.sort();
+        fitted.dedup();
+        assert!(fitted.len() >= 6, "{fitted:?}");
+        // Every band contains the paper's value where the paper prints one number.
+        for q in &e.quantity {
+            let digits: String = q
+                .paper
+                .chars()
+                .filter(|c| c.is_ascii_digit() || *c == '.')
+                .collect();
+            if let (Ok(x), false) = (digits.parse::<f64>(), q.paper.contains('–')) {
+                let x = if q.paper.contains('−') { -x } else { x };
+                let [lo, hi] = q.band;
+                assert!(lo <= x && x <= hi, "{}: {x} outside [{lo}, {hi}]", q.name);
+            }
+        }
     }
 
     #[test]
     fn a_table_that_cannot_be_measured_is_refused_naming_the_row() {
         let row = |band: &str, window: &str, basis: &str| {
             format!(
-                "[[quantity]]\nname = \"q\"\npaper = \"p\"\nfigure = \"f\"\nunit = \"A\"\nband = {band}\nbasis = {basis}\nmeasure = {{ kind = \"mean\", signal = \"x\" }}\nwindow = {window}\n"
+                "[[quantity]]\nname = \"q\"\npaper = \"p\"\nfigure = \"f\"\nunit = \"A\"\nband = {band}\nreading = \"r\"\nbasis = {basis}\nmeasure = {{ kind = \"mean\", signal = \"x\" }}\nwindow = {window}\n"
             )
         };
         let good = "{ phase = \"a\", after = 0.0, length = 1.0 }";
@@ -557,8 +810,15 @@ mod tests {
         let both = "{ phase = \"a\", after = 0.0, length = 1.0, before_end = 1.0 }";
         let e = Expected::parse(&row("[0.0, 1.0]", both, "\"prediction\"")).unwrap_err();
         assert!(e.contains("exactly one of length and before_end"), "{e}");
-        let e = Expected::parse(&row("[0.0, 1.0]", good, "\"set\"")).unwrap_err();
-        assert!(e.contains("says which (reason)"), "{e}");
+        // A calibrated row that does not name its parameter is refused.
+        let e = Expected::parse(&row("[0.0, 1.0]", good, "\"calibrated\"")).unwrap_err();
+        assert!(e.contains("names the parameters it rests on"), "{e}");
+        let named = "\"calibrated\"\nparameters = [\"T_band\"]\nreason = \"w\"";
+        let e = Expected::parse(&row("[0.0, 1.0]", good, named)).unwrap_err();
+        assert!(e.contains("'T_band' is not instance.parameter"), "{e}");
+        let named = "\"prediction\"\nparameters = [\"m.T_band\"]";
+        let e = Expected::parse(&row("[0.0, 1.0]", good, named)).unwrap_err();
+        assert!(e.contains("a prediction names no parameters"), "{e}");
         let unknown = format!(
             "{}[[comparison]]\nname = \"c\"\npaper = \"yes\"\nbasis = \"prediction\"\nabove = [[\"q\", \"nope\"]]\n",
             row("[0.0, 1.0]", good, "\"prediction\"")

@@ -92,9 +92,9 @@ fn paper_cycle_run(dir: &Path, end: f64, phase_names: [&str; 4]) {
         "motor1.i_s_a",
         "motor1.i_s_b",
         "motor1.i_s_c",
-        "motor1.i_r_a",
-        "motor1.i_r_b",
-        "motor1.i_r_c",
+        "motor1.i_rr_a",
+        "motor1.i_rr_b",
+        "motor1.i_rr_c",
     ];
     synthetic(dir, "cycle.csv", &cycle, 1e-2, end);
     synthetic(dir, "currents.csv", &currents, 5e-3, end);
@@ -233,4 +233,128 @@ fn lines_command_finds_a_recorded_tone_and_names_a_missing_file() {
         "{stderr}"
     );
     assert_eq!(stderr.lines().count(), 1, "{stderr}");
+}
+
+#[test]
+fn gear_fault_reports_known_lines_in_db_below_the_fundamental() {
+    let dir = tmp("gear-fault");
+    // Two systems at 100 km/h: a 98 A fundamental at 48.76 Hz, the rotor at 24.35 Hz,
+    // 29 / 69 teeth; the healthy one with 0.5 A at the lower mesh sideband f_c − f₁ and a
+    // 300 N mesh line, the faulty one with 2 A there and 20 N at 3 f_g in the mesh force;
+    // both over a noise of ±0.1 A and ±2 N.
+    let (f1, fp, zp, zg) = (48.76, 24.35, 29.0, 69.0);
+    let (fc, fg) = (zp * fp, fp * zp / zg);
+    let mut state = 0x2545_f491_4f6c_dd1d_u64;
+    let mut noise = || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+    };
+    let cols = [
+        "time",
+        "h_motor1.i_s_a",
+        "h_motor1.omega_rotor",
+        "h_car.F_mesh1",
+        "f_motor1.i_s_a",
+        "f_motor1.omega_rotor",
+        "f_car.F_mesh1",
+    ];
+    let mut text = cols.map(|c| format!("\"{c}\"")).join(",") + "\n";
+    let tau = 2.0 * std::f64::consts::PI;
+    for k in 0..=40_000 {
+        let t = k as f64 * 1e-4;
+        let base = 98.0 * (tau * f1 * t).sin();
+        let row = [
+            t,
+            base + 0.5 * (tau * (fc - f1) * t).sin() + 0.1 * noise(),
+            tau * fp,
+            700.0 + 300.0 * (tau * fc * t).sin() + 2.0 * noise(),
+            base + 2.0 * (tau * (fc - f1) * t).sin() + 0.1 * noise(),
+            tau * fp,
+            700.0
+                + 300.0 * (tau * fc * t).sin()
+                + 20.0 * (tau * 3.0 * fg * t).sin()
+                + 2.0 * noise(),
+        ];
+        text += &row.map(|x| x.to_string()).join(",");
+        text.push('\n');
+    }
+    std::fs::write(dir.join("mcsa.csv"), text).unwrap();
+    let mut params = String::from("\"instance\",\"variable\",\"value\"\n");
+    for car in ["h_car", "f_car"] {
+        for (name, x) in [
+            ("z_p", zp),
+            ("z_g", zg),
+            ("te_grade", 3.0),
+            ("fault_k_loss", 0.0),
+            ("fault_depth", 0.0),
+            ("runout_p", 0.0),
+            ("runout_g", 0.0),
+        ] {
+            params += &format!("\"{car}\",\"{name}\",{x}\n");
+        }
+    }
+    std::fs::write(dir.join("parameters.csv"), params).unwrap();
+    let (code, stderr) = paper_within(&["gear-fault", dir.to_str().unwrap()], 60);
+    assert_eq!(code, Some(0), "{stderr}");
+    let md = std::fs::read_to_string(dir.join("report.md")).unwrap();
+    let row = |name: &str| {
+        md.lines()
+            .find(|l| l.starts_with(&format!("| {name} |")))
+            .unwrap_or_else(|| panic!("no row {name}: {md}"))
+            .to_string()
+    };
+    // The Welch amplitude of a line δ bins (1 Hz) from the nearest bin reads low by the
+    // Hann window's response sin(πδ)/(πδ)/(1 − δ²).
+    let hann = |f: f64| {
+        let d = f - f.round();
+        if d == 0.0 {
+            1.0
+        } else {
+            let x = std::f64::consts::PI * d;
+            x.sin() / x / (1.0 - d * d)
+        }
+    };
+    // Each cell: "657.4 Hz: 0.453 A, -46.4 dB, 316.4×" (the mesh force's without dB):
+    // its amplitude, its dB (or ratio) and its ratio.
+    let cells = |line: &str| -> Vec<(f64, f64, f64)> {
+        line.split('|')
+            .skip(2)
+            .filter(|c| c.contains("Hz:"))
+            .map(|c| {
+                let nums: Vec<f64> = c
+                    .split([' ', ',', ':', '×'])
+                    .filter_map(|w| w.parse().ok())
+                    .collect();
+                (nums[1], nums[2], nums[nums.len() - 1])
+            })
+            .collect()
+    };
+    let sideband = cells(&row("f_c − f₁"));
+    for ((a, db, ratio), want) in sideband.iter().zip([0.5, 2.0]) {
+        let want = want * hann(fc - f1);
+        assert!((a / want - 1.0).abs() < 0.02, "{a} A against {want} A");
+        let want_db = 20.0 * (want / (98.0 * hann(f1))).log10();
+        assert!((db - want_db).abs() < 0.2, "{db} dB against {want_db} dB");
+        assert!(*ratio >= 3.0);
+    }
+    let at_fc = cells(&row("f_c"));
+    assert!(
+        at_fc.iter().all(|c| c.2 < 3.0),
+        "nothing at f_c itself: {at_fc:?}"
+    );
+    let mesh: Vec<&str> = md.lines().filter(|l| l.starts_with("| f_c |")).collect();
+    let force = cells(mesh[1]);
+    assert!(
+        (force[0].0 / (300.0 * hann(fc)) - 1.0).abs() < 0.02,
+        "{force:?}"
+    );
+    let third = cells(md.lines().find(|l| l.starts_with("| 3 f_g |")).unwrap());
+    assert!(third[0].2 < 3.0 && third[1].2 >= 3.0, "{third:?}");
+    assert!(
+        (third[1].0 / (20.0 * hann(3.0 * fg)) - 1.0).abs() < 0.05,
+        "{third:?}"
+    );
+    assert!(md.contains("Visible in the stator current (3× over the noise): healthy: f_c − f₁; faulty: f_c − f₁."), "{md}");
 }

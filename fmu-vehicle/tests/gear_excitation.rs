@@ -1,0 +1,150 @@
+//! The gear's excitations in the mesh force: transmission error from the ISO 1328-1 grade
+//! and a tooth fault, quasi-statically (positions prescribed, no inertia) against the
+//! mesh stiffness times the excitation, and the energy balance of a run with them.
+
+mod common;
+
+use common::{Car, defaults};
+use fmu_vehicle::dof::{self, NQ, NY};
+use fmu_vehicle::drive::Powers;
+use fmu_vehicle::dynamics::{Diag, Vehicle};
+use fmu_vehicle::excitation::Tolerances;
+use fmu_vehicle::setup::build;
+use fmu_vehicle::variables::{I, R};
+use std::f64::consts::PI;
+
+fn vehicle(reals: &[(R, f64)], ints: &[(I, i32)]) -> Vehicle {
+    let mut v = defaults();
+    for &(r, x) in reals {
+        v[r] = x;
+    }
+    for &(i, x) in ints {
+        v[i] = x;
+    }
+    build(&v).expect("valid parameters")
+}
+
+/// The mesh force of drive 1 with the pinion turned by `turns` mesh cycles and the gear
+/// following it so that the mesh deflection is `delta` (the gearbox at rest, no speeds).
+fn mesh_force(veh: &Vehicle, turns: f64, delta: f64) -> f64 {
+    let d = &veh.drive;
+    let (rb1, rb2) = (d.gear.rb1, d.gear.rb2);
+    let mut y = [0.0; NY];
+    let theta_p = -turns * 2.0 * PI / d.z_pinion;
+    y[dof::pinion(0)] = theta_p;
+    // δ = −rb1 θp − rb2 θg.
+    y[dof::gear(0)] = -(delta + rb1 * theta_p) / rb2;
+    let mut f = [0.0; NQ];
+    let mut diag = Diag::default();
+    d.forces(0, 0.0, &y, &mut f, &mut Powers::default(), Some(&mut diag));
+    diag.mesh_force[0]
+}
+
+/// Amplitude of the component `order` times per `period` mesh cycles of `f` over `periods`
+/// whole periods, `per` samples a cycle.
+fn line(f: impl Fn(f64) -> f64, order: f64, period: f64, periods: f64, per: usize) -> f64 {
+    let n = (periods * period * per as f64).round() as usize;
+    let (mut re, mut im) = (0.0, 0.0);
+    for k in 0..n {
+        let t = k as f64 / per as f64;
+        let x = 2.0 * PI * order * t / period;
+        re += f(t) * x.cos();
+        im += f(t) * x.sin();
+    }
+    2.0 * re.hypot(im) / n as f64
+}
+
+#[test]
+fn the_mesh_force_line_is_the_mesh_stiffness_times_the_transmission_error() {
+    for grade in [4, 6, 8] {
+        let veh = vehicle(&[], &[(I::te_grade, grade)]);
+        let g = &veh.drive.gear;
+        // The ISO 1328-1 profile form tolerances of both wheels, computed here.
+        let f_fa = |d: f64| {
+            let (d, m) = (d * 1e3, 7.0_f64);
+            (2.5 * m.sqrt() + 0.17 * d.sqrt() + 0.5) * 2f64.powf(0.5 * f64::from(grade - 5)) * 1e-6
+        };
+        let a1 = 0.5 * f_fa(g.d1).hypot(f_fa(g.d2));
+        // Held at zero deflection, the force is −k(turns)·e(turns): its mesh line is
+        // k_mean·a₁ up to the ±2.6 % the stiffness varies by over a cycle.
+        let f = |turns: f64| mesh_force(&veh, turns, 0.0);
+        let got = line(f, 1.0, 1.0, 2001.0, 16);
+        let want = g.k_mean * a1;
+        assert!(
+            (got / want - 1.0).abs() < 0.03,
+            "grade {grade}: {got} N against {want} N"
+        );
+        let t = Tolerances::iso1328(grade, g.d1, 0.007);
+        assert!((t.f_fa - f_fa(g.d1)).abs() < 1e-15);
+    }
+    // Ideal gears: no line but the stiffness variation's, nothing at zero deflection.
+    let veh = vehicle(&[], &[]);
+    let ideal = line(|t| mesh_force(&veh, t, 0.0), 1.0, 1.0, 100.0, 16);
+    assert!(
+        ideal < 1e-6,
+        "{ideal} N from ideal gears held at zero deflection"
+    );
+}
+
+#[test]
+fn a_tooth_fault_puts_lines_at_the_faulty_wheels_rotation_and_its_harmonics() {
+    let loss = 0.3;
+    let veh = vehicle(&[(R::fault_k_loss, loss)], &[(I::fault_wheel, 2)]);
+    let healthy = vehicle(&[], &[]);
+    let g = &veh.drive.gear;
+    // Loaded to the cruise's ≈ 740 N.
+    let delta = 740.0 / g.k_mean;
+    let z = 69.0;
+    let span = g.eps_alpha + g.eps_beta;
+    for order in [1.0, 2.0, 3.0] {
+        let faulty = line(|t| mesh_force(&veh, t, delta), order, z, 4.0, 32);
+        let clean = line(|t| mesh_force(&healthy, t, delta), order, z, 4.0, 32);
+        // loss·k_mean·δ·(the window's Fourier coefficient): sin²(πu/span) over span cycles
+        // in each revolution, integrated here.
+        let n = 20_000;
+        let w = 2.0 * PI * order / z;
+        let (mut re, mut im) = (0.0, 0.0);
+        for i in 0..n {
+            let u = (i as f64 + 0.5) / n as f64 * span;
+            let x = (PI * u / span).sin().powi(2);
+            re += x * (w * u).cos();
+            im += x * (w * u).sin();
+        }
+        let want = loss * g.k_mean * delta * 2.0 * re.hypot(im) * span / n as f64 / z;
+        assert!(
+            (faulty / want - 1.0).abs() < 0.05,
+            "order {order}: {faulty} N against {want} N"
+        );
+        assert!(
+            clean < 1e-6 * faulty,
+            "a healthy gear has no line at order {order}"
+        );
+    }
+    // The fault sits on the gear: nothing at the pinion's rotation.
+    // Over 2001 cycles, whole revolutions of both wheels.
+    let pinion = line(|t| mesh_force(&veh, t, delta), 1.0, 29.0, 69.0, 16);
+    let gear = line(|t| mesh_force(&veh, t, delta), 1.0, 69.0, 29.0, 16);
+    assert!(pinion < 1e-6 * gear, "pinion {pinion} N, gear {gear} N");
+}
+
+#[test]
+fn graded_and_faulty_gears_keep_the_energy_balance() {
+    let mut car = Car::new(
+        &[
+            (R::v0, 20.0),
+            (R::fault_k_loss, 0.3),
+            (R::fault_depth, 5e-6),
+            (R::runout_g, 3e-6),
+        ],
+        &[(I::te_grade, 6)],
+    );
+    car.torque(1000.0);
+    let mut work = 0.0;
+    car.run(0.5, |c| work += c.get(R::P_motors).abs() * c.h);
+    let residual = car.get(R::E_mech) - car.get(R::W_net);
+    assert!(
+        residual.abs() < 1e-3 * work,
+        "energy residual {residual} J of {work} J"
+    );
+    assert!(car.get(R::te_mesh) > 1e-6 && car.get(R::f_pt_g) > car.get(R::f_pt_p));
+}
