@@ -730,15 +730,15 @@
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="runout_p" valueReference="211" description="Eccentricity of each pinion on the line of action (half its radial run-out), exciting the mesh once per pinion revolution; 0 = none. [E] ISO 1328-2 run-out tolerance F_r = 0.8 F_p" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="um" min="0.0" max="1000.0" start="0.0"/>
+      <Real unit="m" displayUnit="um" min="0.0" max="0.001" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="runout_g" valueReference="212" description="Eccentricity of each gear on the line of action (half its radial run-out), exciting the mesh once per gear revolution; 0 = none. [E] ISO 1328-2 run-out tolerance F_r = 0.8 F_p" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="um" min="0.0" max="1000.0" start="0.0"/>
+      <Real unit="m" displayUnit="um" min="0.0" max="0.001" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fault_k_loss" valueReference="213" description="Tooth fault (a crack) on tooth 0 of the wheel fault_wheel of drive fault_drive: fraction of the mesh stiffness lost at its peak while that tooth is in contact (sin^2 window over the total contact ratio); 0 = none. [E]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="fault_k_loss" valueReference="213" description="Tooth fault (a crack) on tooth 0 of the wheel fault_wheel of drive fault_drive: fraction of the whole mesh stiffness lost at its peak while that tooth is in contact (sin^2 window over the total contact ratio; the mesh is lumped, so the other pairs in contact do not take over its share); 0 = none. [E]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" max="0.9" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fault_depth" valueReference="214" description="Tooth fault (a spall) on the same tooth: profile deviation at its peak, added to the transmission error while it is in contact; 0 = none. [E]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="fault_depth" valueReference="214" description="Tooth fault (a spall) on the same tooth: profile deviation at its peak, added to the transmission error of the whole mesh while it is in contact (lumped: an upper bound of what a spall does with 2.6 pairs in contact), the same sign on both flanks; 0 = none. [E]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0.0" max="0.001" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="te_mesh" valueReference="215" description="Amplitude of the static transmission error at the mesh frequency from te_grade: half the quadrature sum of the two wheels&apos; ISO 1328-1 profile form tolerances f_fa, m (its 2nd and 3rd harmonics are 1/2 and 1/4 of it)" causality="calculatedParameter" variability="fixed" initial="calculated">
@@ -759,7 +759,7 @@
     <ScalarVariable name="adhesion" valueReference="2" description="Rail condition of the Polach creep law: 0 = dry, 1 = wet. [M] Polach 2005 parameter sets" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="te_grade" valueReference="3" description="ISO 1328-1 accuracy grade of the pinion and the gear of each pair (1 = finest, 12 = coarsest), setting the unloaded static transmission error: profile form deviations as a harmonic series at the mesh frequency and single pitch deviations tooth by tooth, at their tolerances; 0 = ideal gears without transmission error (the paper models none). [S] ISO 1328-1:1995 tolerance formulas" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="te_grade" valueReference="3" description="ISO 1328-1 accuracy grade of the pinion and the gear of each pair (1 = finest offered, 12 = coarsest; ISO&apos;s grade 0 is not, as 0 here means ideal gears), setting the unloaded static transmission error: profile form deviations as a harmonic series at the mesh frequency and single pitch deviations tooth by tooth, at their tolerances; 0 = ideal gears without transmission error (the paper models none). [S] ISO 1328-1:1995 tolerance formulas" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="12" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="te_seed" valueReference="4" description="Seed of the single pitch deviations (drive k uses te_seed + k). [E]" causality="parameter" variability="fixed" initial="exact">
@@ -881,19 +881,19 @@
     <InitialUnknowns>
       <Unknown index="109" dependencies="103 220" dependenciesKind="dependent dependent"/>
       <Unknown index="110" dependencies="220" dependenciesKind="dependent"/>
-      <Unknown index="111" dependencies="103 220" dependenciesKind="dependent dependent"/>
+      <Unknown index="111" dependencies="18 22 26 30 32 33 35 99 100 101 103 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="112" dependencies="220" dependenciesKind="dependent"/>
       <Unknown index="113" dependencies="220" dependenciesKind="dependent"/>
       <Unknown index="114" dependencies="220" dependenciesKind="dependent"/>
       <Unknown index="115" dependencies="220" dependenciesKind="dependent"/>
-      <Unknown index="116" dependencies="103 220" dependenciesKind="dependent dependent"/>
-      <Unknown index="117" dependencies="103 220" dependenciesKind="dependent dependent"/>
-      <Unknown index="118" dependencies="103 220" dependenciesKind="dependent dependent"/>
-      <Unknown index="119" dependencies="103 220" dependenciesKind="dependent dependent"/>
-      <Unknown index="120" dependencies="103 220" dependenciesKind="dependent dependent"/>
-      <Unknown index="121" dependencies="103 220" dependenciesKind="dependent dependent"/>
-      <Unknown index="122" dependencies="103 220" dependenciesKind="dependent dependent"/>
-      <Unknown index="123" dependencies="103 220" dependenciesKind="dependent dependent"/>
+      <Unknown index="116" dependencies="1 71 72 103 220" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="117" dependencies="1 71 72 103 220" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="118" dependencies="1 71 72 103 220" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="119" dependencies="1 71 72 103 220" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="120" dependencies="1 103 220" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="121" dependencies="1 103 220" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="122" dependencies="1 103 220" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="123" dependencies="1 103 220" dependenciesKind="dependent dependent dependent"/>
       <Unknown index="124" dependencies="1 18 22 26 30 32 33 35 83 84 85 102 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="125" dependencies="1 18 22 26 30 32 33 35 83 84 85 102 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="126" dependencies="1 18 22 26 30 32 33 35 83 84 85 102 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -902,30 +902,30 @@
       <Unknown index="129" dependencies="1 18 22 26 30 32 33 35 83 84 85 102 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="130" dependencies="1 18 22 26 30 32 33 35 83 84 85 102 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="131" dependencies="1 18 22 26 30 32 33 35 83 84 85 102 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="132" dependencies="220" dependenciesKind="dependent"/>
-      <Unknown index="133" dependencies="220" dependenciesKind="dependent"/>
-      <Unknown index="134" dependencies="220" dependenciesKind="dependent"/>
-      <Unknown index="135" dependencies="220" dependenciesKind="dependent"/>
-      <Unknown index="136" dependencies="220" dependenciesKind="dependent"/>
-      <Unknown index="137" dependencies="220" dependenciesKind="dependent"/>
-      <Unknown index="138" dependencies="220" dependenciesKind="dependent"/>
-      <Unknown index="139" dependencies="220" dependenciesKind="dependent"/>
-      <Unknown index="140" dependencies="220" dependenciesKind="dependent"/>
-      <Unknown index="141" dependencies="220" dependenciesKind="dependent"/>
-      <Unknown index="142" dependencies="220" dependenciesKind="dependent"/>
-      <Unknown index="143" dependencies="220" dependenciesKind="dependent"/>
-      <Unknown index="144" dependencies="220" dependenciesKind="dependent"/>
-      <Unknown index="145" dependencies="220" dependenciesKind="dependent"/>
-      <Unknown index="146" dependencies="220" dependenciesKind="dependent"/>
-      <Unknown index="147" dependencies="220" dependenciesKind="dependent"/>
-      <Unknown index="148" dependencies="220" dependenciesKind="dependent"/>
-      <Unknown index="149" dependencies="220" dependenciesKind="dependent"/>
-      <Unknown index="150" dependencies="220" dependenciesKind="dependent"/>
-      <Unknown index="151" dependencies="220" dependenciesKind="dependent"/>
-      <Unknown index="152" dependencies="220 222" dependenciesKind="dependent dependent"/>
-      <Unknown index="153" dependencies="220 222" dependenciesKind="dependent dependent"/>
-      <Unknown index="154" dependencies="220 222" dependenciesKind="dependent dependent"/>
-      <Unknown index="155" dependencies="220 222" dependenciesKind="dependent dependent"/>
+      <Unknown index="132" dependencies="103 220" dependenciesKind="dependent dependent"/>
+      <Unknown index="133" dependencies="103 220" dependenciesKind="dependent dependent"/>
+      <Unknown index="134" dependencies="103 220" dependenciesKind="dependent dependent"/>
+      <Unknown index="135" dependencies="103 220" dependenciesKind="dependent dependent"/>
+      <Unknown index="136" dependencies="103 220" dependenciesKind="dependent dependent"/>
+      <Unknown index="137" dependencies="103 220" dependenciesKind="dependent dependent"/>
+      <Unknown index="138" dependencies="103 220" dependenciesKind="dependent dependent"/>
+      <Unknown index="139" dependencies="103 220" dependenciesKind="dependent dependent"/>
+      <Unknown index="140" dependencies="103 220" dependenciesKind="dependent dependent"/>
+      <Unknown index="141" dependencies="103 220" dependenciesKind="dependent dependent"/>
+      <Unknown index="142" dependencies="103 220" dependenciesKind="dependent dependent"/>
+      <Unknown index="143" dependencies="103 220" dependenciesKind="dependent dependent"/>
+      <Unknown index="144" dependencies="103 220" dependenciesKind="dependent dependent"/>
+      <Unknown index="145" dependencies="103 220" dependenciesKind="dependent dependent"/>
+      <Unknown index="146" dependencies="103 220" dependenciesKind="dependent dependent"/>
+      <Unknown index="147" dependencies="103 220" dependenciesKind="dependent dependent"/>
+      <Unknown index="148" dependencies="103 220" dependenciesKind="dependent dependent"/>
+      <Unknown index="149" dependencies="103 220" dependenciesKind="dependent dependent"/>
+      <Unknown index="150" dependencies="103 220" dependenciesKind="dependent dependent"/>
+      <Unknown index="151" dependencies="103 220" dependenciesKind="dependent dependent"/>
+      <Unknown index="152" dependencies="1 68 69 70 71 72 73 74 75 76 77 78 79 80 81 103 212 213 215 220 222 223 224" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="153" dependencies="1 68 69 70 71 72 73 74 75 76 77 78 79 80 81 103 212 213 215 220 222 223 224" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="154" dependencies="1 68 69 70 71 72 73 74 75 76 77 78 79 80 81 103 212 213 215 220 222 223 224" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="155" dependencies="1 68 69 70 71 72 73 74 75 76 77 78 79 80 81 103 212 213 215 220 222 223 224" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="156" dependencies="220" dependenciesKind="dependent"/>
       <Unknown index="157" dependencies="220" dependenciesKind="dependent"/>
       <Unknown index="158" dependencies="220" dependenciesKind="dependent"/>
@@ -934,18 +934,18 @@
       <Unknown index="161" dependencies="70 71 72 73 74 75 76 77 78 79 80 81 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="162" dependencies="70 71 72 73 74 75 76 77 78 79 80 81 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="163" dependencies="70 71 72 73 74 75 76 77 78 79 80 81 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="164" dependencies="220 222" dependenciesKind="dependent dependent"/>
-      <Unknown index="165" dependencies="220 222" dependenciesKind="dependent dependent"/>
-      <Unknown index="166" dependencies="220 222" dependenciesKind="dependent dependent"/>
-      <Unknown index="167" dependencies="220 222" dependenciesKind="dependent dependent"/>
+      <Unknown index="164" dependencies="1 68 69 70 71 72 73 74 75 76 77 78 79 80 81 103 212 213 215 220 222 223 224" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="165" dependencies="1 68 69 70 71 72 73 74 75 76 77 78 79 80 81 103 212 213 215 220 222 223 224" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="166" dependencies="1 68 69 70 71 72 73 74 75 76 77 78 79 80 81 103 212 213 215 220 222 223 224" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="167" dependencies="1 68 69 70 71 72 73 74 75 76 77 78 79 80 81 103 212 213 215 220 222 223 224" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="168" dependencies="220" dependenciesKind="dependent"/>
       <Unknown index="169" dependencies="220" dependenciesKind="dependent"/>
       <Unknown index="170" dependencies="220" dependenciesKind="dependent"/>
       <Unknown index="171" dependencies="220" dependenciesKind="dependent"/>
-      <Unknown index="172" dependencies="220 222" dependenciesKind="dependent dependent"/>
-      <Unknown index="173" dependencies="220 222" dependenciesKind="dependent dependent"/>
-      <Unknown index="174" dependencies="220 222" dependenciesKind="dependent dependent"/>
-      <Unknown index="175" dependencies="220 222" dependenciesKind="dependent dependent"/>
+      <Unknown index="172" dependencies="1 28 38 68 69 70 71 72 73 74 75 76 77 78 79 80 81 103 212 213 215 220 222 223 224" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="173" dependencies="1 28 38 68 69 70 71 72 73 74 75 76 77 78 79 80 81 103 212 213 215 220 222 223 224" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="174" dependencies="1 28 38 68 69 70 71 72 73 74 75 76 77 78 79 80 81 103 212 213 215 220 222 223 224" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="175" dependencies="1 28 38 68 69 70 71 72 73 74 75 76 77 78 79 80 81 103 212 213 215 220 222 223 224" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="176" dependencies="220" dependenciesKind="dependent"/>
       <Unknown index="177" dependencies="220" dependenciesKind="dependent"/>
       <Unknown index="178" dependencies="220" dependenciesKind="dependent"/>
@@ -978,13 +978,13 @@
       <Unknown index="205" dependencies="220" dependenciesKind="dependent"/>
       <Unknown index="206" dependencies="220" dependenciesKind="dependent"/>
       <Unknown index="207" dependencies="220" dependenciesKind="dependent"/>
-      <Unknown index="208" dependencies="103 220" dependenciesKind="dependent dependent"/>
-      <Unknown index="209" dependencies="220" dependenciesKind="dependent"/>
+      <Unknown index="208" dependencies="18 22 26 30 32 33 35 99 100 101 103 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="209" dependencies="1 71 72 103 105 106 107 108 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="210" dependencies="220" dependenciesKind="dependent"/>
       <Unknown index="211" dependencies="220" dependenciesKind="dependent"/>
-      <Unknown index="216" dependencies="220 222" dependenciesKind="dependent dependent"/>
-      <Unknown index="217" dependencies="220 222" dependenciesKind="dependent dependent"/>
-      <Unknown index="218" dependencies="220 222" dependenciesKind="dependent dependent"/>
+      <Unknown index="216" dependencies="71 72 75 77 220 222" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="217" dependencies="71 75 77 220 222" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="218" dependencies="72 75 77 220 222" dependenciesKind="dependent dependent dependent dependent dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

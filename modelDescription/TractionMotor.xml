@@ -340,7 +340,7 @@
       <Unknown index="35" dependencies="" dependenciesKind=""/>
       <Unknown index="36" dependencies="" dependenciesKind=""/>
       <Unknown index="37" dependencies="" dependenciesKind=""/>
-      <Unknown index="38" dependencies="16 18 31 66 75" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="38" dependencies="3 4 5 9 16 21 22 31 66 75" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="39" dependencies="9 10 21 31 66 75" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="40" dependencies="" dependenciesKind=""/>
       <Unknown index="41" dependencies="" dependenciesKind=""/>

@@ -424,34 +424,59 @@ fn csv_phases(path: &Path) -> Vec<(String, f64)> {
         .collect()
 }
 
-#[test]
-fn a_killed_sweep_resumes_without_recomputing_and_a_failing_case_is_a_row() {
-    let dir = tmp("sweep-resume");
-    let s = study_scenario(&dir, 2.0);
-    // T_band = -1 is refused by the FMU: that case fails, the others run.
+/// A scratch folder with the study scenario of `stop` s and a sweep of the four motors'
+/// `T_band` over `values`: the folder, the scenario, the axes and the sweep file.
+fn t_band_sweep(
+    name: &str,
+    stop: f64,
+    values: &str,
+) -> (
+    cosim::fmu::TempDir,
+    std::path::PathBuf,
+    String,
+    std::path::PathBuf,
+) {
+    let dir = tmp(name);
+    let s = study_scenario(&dir, stop);
     let axes = format!(
-        "[[axes]]\nname = \"T_band\"\nset = [{}]\nvalues = [100.0, -1.0, 150.0, 200.0, 250.0, 300.0]\n",
+        "[[axes]]\nname = \"T_band\"\nset = [{}]\nvalues = [{values}]\n",
         four("T_band")
     );
     let sweep = sweep_file(&dir, &s, &axes, "");
-    let out = dir.join("out");
-    let mut child = Command::new(env!("CARGO_BIN_EXE_cosim"))
-        .args([
-            "sweep",
-            sweep.to_str().unwrap(),
-            "--jobs",
-            "1",
-            "--output-dir",
-        ])
-        .arg(&out)
-        .stderr(std::process::Stdio::null())
+    (dir, s, axes, sweep)
+}
+
+/// `cosim sweep SWEEP --jobs JOBS --output-dir OUT` started, once its table holds `rows`
+/// rows.
+fn sweep_until_rows(sweep: &Path, out: &Path, jobs: usize, rows: usize) -> std::process::Child {
+    let child = Command::new(env!("CARGO_BIN_EXE_cosim"))
+        .arg("sweep")
+        .arg(sweep)
+        .args(["--jobs", &jobs.to_string(), "--output-dir"])
+        .arg(out)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
         .spawn()
         .unwrap();
     let start = std::time::Instant::now();
-    while std::fs::read_to_string(out.join("cases.csv")).map_or(0, |t| t.lines().count()) < 3 {
+    while std::fs::read_to_string(out.join("cases.csv")).map_or(0, |t| t.lines().count()) < rows + 1
+    {
         assert!(start.elapsed().as_secs() < 60, "no rows");
         std::thread::sleep(std::time::Duration::from_millis(5));
     }
+    child
+}
+
+#[test]
+fn a_killed_sweep_resumes_without_recomputing_and_a_failing_case_is_a_row() {
+    // T_band = -1 is refused by the FMU: that case fails, the others run.
+    let (dir, s, axes, sweep) = t_band_sweep(
+        "sweep-resume",
+        2.0,
+        "100.0, -1.0, 150.0, 200.0, 250.0, 300.0",
+    );
+    let out = dir.join("out");
+    let mut child = sweep_until_rows(&sweep, &out, 1, 2);
     child.kill().unwrap();
     child.wait().unwrap();
     let before = std::fs::read_to_string(out.join("cases.csv")).unwrap();
@@ -552,32 +577,13 @@ fn a_killed_sweep_resumes_without_recomputing_and_a_failing_case_is_a_row() {
 
 #[test]
 fn a_stop_signal_ends_a_sweep_with_one_line_and_the_table_written() {
-    let dir = tmp("sweep-signal");
-    let s = study_scenario(&dir, 5.0);
-    let axes = format!(
-        "[[axes]]\nname = \"T_band\"\nset = [{}]\nvalues = [100.0, 125.0, 150.0, 175.0, 200.0, 225.0]\n",
-        four("T_band")
+    let (dir, _, _, sweep) = t_band_sweep(
+        "sweep-signal",
+        5.0,
+        "100.0, 125.0, 150.0, 175.0, 200.0, 225.0",
     );
-    let sweep = sweep_file(&dir, &s, &axes, "");
     let out = dir.join("out");
-    let child = Command::new(env!("CARGO_BIN_EXE_cosim"))
-        .args([
-            "sweep",
-            sweep.to_str().unwrap(),
-            "--jobs",
-            "2",
-            "--output-dir",
-        ])
-        .arg(&out)
-        .stdout(std::process::Stdio::piped())
-        .stderr(std::process::Stdio::piped())
-        .spawn()
-        .unwrap();
-    let start = std::time::Instant::now();
-    while std::fs::read_to_string(out.join("cases.csv")).map_or(0, |t| t.lines().count()) < 2 {
-        assert!(start.elapsed().as_secs() < 60, "no rows");
-        std::thread::sleep(std::time::Duration::from_millis(5));
-    }
+    let child = sweep_until_rows(&sweep, &out, 2, 1);
     // SAFETY: a signal to our child.
     unsafe { libc::kill(child.id() as i32, libc::SIGTERM) };
     let o = child.wait_with_output().unwrap();

@@ -14,7 +14,8 @@
 //! the mode switches (boolean parameters, integer parameters of at most four values), so that
 //! a dependency that exists in one mode only is found. Each is probed also at a generic point
 //! with every real known moved off its default (a product with a known that is zero by
-//! default moves only there), and at a spread point with the ranged inputs 60 % across their
+//! default moves only there), and at a spread point with the ranged inputs (and the integer
+//! parameters that are no mode switch) 60 % across their
 //! ranges (a limit that binds only far from the defaults). A point the model refuses (a mode that
 //! needs other parameter values) is not probed. A value the model refuses counts
 //! as moving every unknown, so an unknown is declared independent of a known only when
@@ -240,6 +241,19 @@ pub fn derive<M: Model>() -> Result<Structure, String> {
                         .first()
                         .map(|&y| (k, y)),
                 },
+                // An integer parameter of a wider range than a mode switch (a grade, a
+                // seed) moves too, by one at the generic point and across its range at the
+                // spread one: what it switches on shows its dependencies only away from a
+                // default that switches it off.
+                crate::Start::Integer(n) if !modes.contains(&k) => {
+                    let (lo, hi) = vars[k].1.bounds();
+                    if spread && lo.is_finite() && hi.is_finite() {
+                        let at = (lo + SPREAD_POINT * (hi - lo)).round() as i32;
+                        Some((k, Bits::Integer(at)))
+                    } else {
+                        probes(vars[k].1, Bits::Integer(n)).first().map(|&y| (k, y))
+                    }
+                }
                 _ => None,
             })
             .collect()

@@ -392,6 +392,9 @@ fn contact(v: &Values, st: &Statics) -> Contact {
     }
 }
 
+/// The most teeth a wheel with tooth-by-tooth deviations may have.
+const MAX_TEETH: f64 = 10_000.0;
+
 /// Each pair's excitations: its transmission error from the accuracy grade, run-out, and
 /// the tooth fault on the pair of `fault_drive` ([`crate::excitation`]).
 pub fn excitations(v: &Values, gear: &Gear) -> [Excitation; 4] {
@@ -420,8 +423,9 @@ pub fn excitations(v: &Values, gear: &Gear) -> [Excitation; 4] {
                 (
                     [a1, a1 / 2.0, a1 / 4.0],
                     [
-                        tooth_positions(zp as usize, &t[0], seed),
-                        tooth_positions(zg as usize, &t[1], seed + 1),
+                        // Tooth by tooth: a whole number of teeth.
+                        tooth_positions(zp.round().max(1.0) as usize, &t[0], seed),
+                        tooth_positions(zg.round().max(1.0) as usize, &t[1], seed + 1),
                     ],
                 )
             }
@@ -507,12 +511,12 @@ pub fn build(v: &Values) -> Result<Vehicle, ModelError> {
     let toothed = v[I::te_grade] > 0 || v[R::fault_k_loss] > 0.0 || v[R::fault_depth] > 0.0;
     if let Some((name, z)) = [("z_p", v[R::z_p]), ("z_g", v[R::z_g])]
         .into_iter()
-        .find(|(_, z)| toothed && z.fract() != 0.0)
+        .find(|(_, z)| toothed && *z > MAX_TEETH)
     {
         return Err(ModelError::Parameter {
             name,
             value: fmi_core::error::show(z),
-            expected: "a whole number of teeth with te_grade > 0 or a tooth fault".into(),
+            expected: format!("at most {MAX_TEETH} teeth with te_grade > 0 or a tooth fault"),
         });
     }
     let drive = drive(v, gear);

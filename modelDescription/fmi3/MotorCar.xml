@@ -308,17 +308,17 @@
     <Float64 name="P_motors" valueReference="209" description="Power of the four motor torques T_m*omega_m, W, positive = motoring" causality="output" variability="continuous" initial="calculated" unit="W" displayUnit="kW"/>
     <Float64 name="E_mech" valueReference="210" description="Mechanical energy of the car: kinetic + gravity + elastic, J, relative to the initial state" causality="output" variability="continuous" initial="calculated" unit="J" displayUnit="kJ"/>
     <Float64 name="W_net" valueReference="211" description="Integral of motor and resistance power minus all dissipation since initialisation, J (E_mech - E_mech(0) - W_net is the energy residual)" causality="output" variability="continuous" initial="calculated" unit="J" displayUnit="kJ"/>
-    <Float64 name="runout_p" valueReference="212" description="Eccentricity of each pinion on the line of action (half its radial run-out), exciting the mesh once per pinion revolution; 0 = none. [E] ISO 1328-2 run-out tolerance F_r = 0.8 F_p" causality="parameter" variability="fixed" initial="exact" unit="m" displayUnit="um" min="0.0" max="1000.0" start="0.0"/>
-    <Float64 name="runout_g" valueReference="213" description="Eccentricity of each gear on the line of action (half its radial run-out), exciting the mesh once per gear revolution; 0 = none. [E] ISO 1328-2 run-out tolerance F_r = 0.8 F_p" causality="parameter" variability="fixed" initial="exact" unit="m" displayUnit="um" min="0.0" max="1000.0" start="0.0"/>
-    <Float64 name="fault_k_loss" valueReference="214" description="Tooth fault (a crack) on tooth 0 of the wheel fault_wheel of drive fault_drive: fraction of the mesh stiffness lost at its peak while that tooth is in contact (sin^2 window over the total contact ratio); 0 = none. [E]" causality="parameter" variability="fixed" initial="exact" unit="1" min="0.0" max="0.9" start="0.0"/>
-    <Float64 name="fault_depth" valueReference="215" description="Tooth fault (a spall) on the same tooth: profile deviation at its peak, added to the transmission error while it is in contact; 0 = none. [E]" causality="parameter" variability="fixed" initial="exact" unit="m" displayUnit="um" min="0.0" max="0.001" start="0.0"/>
+    <Float64 name="runout_p" valueReference="212" description="Eccentricity of each pinion on the line of action (half its radial run-out), exciting the mesh once per pinion revolution; 0 = none. [E] ISO 1328-2 run-out tolerance F_r = 0.8 F_p" causality="parameter" variability="fixed" initial="exact" unit="m" displayUnit="um" min="0.0" max="0.001" start="0.0"/>
+    <Float64 name="runout_g" valueReference="213" description="Eccentricity of each gear on the line of action (half its radial run-out), exciting the mesh once per gear revolution; 0 = none. [E] ISO 1328-2 run-out tolerance F_r = 0.8 F_p" causality="parameter" variability="fixed" initial="exact" unit="m" displayUnit="um" min="0.0" max="0.001" start="0.0"/>
+    <Float64 name="fault_k_loss" valueReference="214" description="Tooth fault (a crack) on tooth 0 of the wheel fault_wheel of drive fault_drive: fraction of the whole mesh stiffness lost at its peak while that tooth is in contact (sin^2 window over the total contact ratio; the mesh is lumped, so the other pairs in contact do not take over its share); 0 = none. [E]" causality="parameter" variability="fixed" initial="exact" unit="1" min="0.0" max="0.9" start="0.0"/>
+    <Float64 name="fault_depth" valueReference="215" description="Tooth fault (a spall) on the same tooth: profile deviation at its peak, added to the transmission error of the whole mesh while it is in contact (lumped: an upper bound of what a spall does with 2.6 pairs in contact), the same sign on both flanks; 0 = none. [E]" causality="parameter" variability="fixed" initial="exact" unit="m" displayUnit="um" min="0.0" max="0.001" start="0.0"/>
     <Float64 name="te_mesh" valueReference="216" description="Amplitude of the static transmission error at the mesh frequency from te_grade: half the quadrature sum of the two wheels&apos; ISO 1328-1 profile form tolerances f_fa, m (its 2nd and 3rd harmonics are 1/2 and 1/4 of it)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="m" displayUnit="um"/>
     <Float64 name="f_pt_p" valueReference="217" description="ISO 1328-1 single pitch tolerance of the pinion at te_grade, m (0 with te_grade = 0)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="m" displayUnit="um"/>
     <Float64 name="f_pt_g" valueReference="218" description="ISO 1328-1 single pitch tolerance of the gear at te_grade, m (0 with te_grade = 0)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="m" displayUnit="um"/>
     <Int32 name="multirate" valueReference="100000" description="Integrator: 0 = single-rate RK4 of all 66 DOF at h_int; 1 = multirate RK4 (drive trains at h_int, everything else at 2 h_int, contact torque on the spins linearised over the slow step: faster with gear_seat = 0, first-order accurate in the coupling; a communication step shorter than 2 h_int is stepped single-rate). [E]" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0"/>
     <Int32 name="gear_seat" valueReference="100001" description="How each gear sits on its axle: 1 = rigidly (a constraint: the gear turns with its wheelset, whose spin inertia includes the gear&apos;s; T_gear_axle is the constraint torque; k_gw and c_gw are not used; the gear keeps its coordinate, so the state has the paper&apos;s 66 coordinates with 62 independent); 0 = through the torsional restraint k_gw, c_gw, whose 5 kHz mode only holds the gear on its axle and needs h_int &lt;= 5e-5 s. [E] the press fit is stiff: the two differ by about 1e-3 in mesh force and under 1e-6 in car speed" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="1"/>
     <Int32 name="adhesion" valueReference="100002" description="Rail condition of the Polach creep law: 0 = dry, 1 = wet. [M] Polach 2005 parameter sets" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0"/>
-    <Int32 name="te_grade" valueReference="100003" description="ISO 1328-1 accuracy grade of the pinion and the gear of each pair (1 = finest, 12 = coarsest), setting the unloaded static transmission error: profile form deviations as a harmonic series at the mesh frequency and single pitch deviations tooth by tooth, at their tolerances; 0 = ideal gears without transmission error (the paper models none). [S] ISO 1328-1:1995 tolerance formulas" causality="parameter" variability="fixed" initial="exact" min="0" max="12" start="0"/>
+    <Int32 name="te_grade" valueReference="100003" description="ISO 1328-1 accuracy grade of the pinion and the gear of each pair (1 = finest offered, 12 = coarsest; ISO&apos;s grade 0 is not, as 0 here means ideal gears), setting the unloaded static transmission error: profile form deviations as a harmonic series at the mesh frequency and single pitch deviations tooth by tooth, at their tolerances; 0 = ideal gears without transmission error (the paper models none). [S] ISO 1328-1:1995 tolerance formulas" causality="parameter" variability="fixed" initial="exact" min="0" max="12" start="0"/>
     <Int32 name="te_seed" valueReference="100004" description="Seed of the single pitch deviations (drive k uses te_seed + k). [E]" causality="parameter" variability="fixed" initial="exact" min="1" max="1000000" start="1"/>
     <Int32 name="fault_drive" valueReference="100005" description="Drive (1-4) whose pair carries the tooth fault of fault_k_loss and fault_depth. [E]" causality="parameter" variability="fixed" initial="exact" min="1" max="4" start="1"/>
     <Int32 name="fault_wheel" valueReference="100006" description="Wheel of the tooth fault: 1 = pinion, 2 = gear. [E]" causality="parameter" variability="fixed" initial="exact" min="1" max="2" start="2"/>
@@ -429,19 +429,19 @@
     <Output valueReference="211" dependencies="" dependenciesKind=""/>
     <InitialUnknown valueReference="109" dependencies="103 100001" dependenciesKind="dependent dependent"/>
     <InitialUnknown valueReference="110" dependencies="100001" dependenciesKind="dependent"/>
-    <InitialUnknown valueReference="111" dependencies="103 100001" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="111" dependencies="18 22 26 30 32 33 35 99 100 101 103 100001" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="112" dependencies="100001" dependenciesKind="dependent"/>
     <InitialUnknown valueReference="113" dependencies="100001" dependenciesKind="dependent"/>
     <InitialUnknown valueReference="114" dependencies="100001" dependenciesKind="dependent"/>
     <InitialUnknown valueReference="115" dependencies="100001" dependenciesKind="dependent"/>
-    <InitialUnknown valueReference="116" dependencies="103 100001" dependenciesKind="dependent dependent"/>
-    <InitialUnknown valueReference="117" dependencies="103 100001" dependenciesKind="dependent dependent"/>
-    <InitialUnknown valueReference="118" dependencies="103 100001" dependenciesKind="dependent dependent"/>
-    <InitialUnknown valueReference="119" dependencies="103 100001" dependenciesKind="dependent dependent"/>
-    <InitialUnknown valueReference="120" dependencies="103 100001" dependenciesKind="dependent dependent"/>
-    <InitialUnknown valueReference="121" dependencies="103 100001" dependenciesKind="dependent dependent"/>
-    <InitialUnknown valueReference="122" dependencies="103 100001" dependenciesKind="dependent dependent"/>
-    <InitialUnknown valueReference="123" dependencies="103 100001" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="116" dependencies="1 71 72 103 100001" dependenciesKind="dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="117" dependencies="1 71 72 103 100001" dependenciesKind="dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="118" dependencies="1 71 72 103 100001" dependenciesKind="dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="119" dependencies="1 71 72 103 100001" dependenciesKind="dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="120" dependencies="1 103 100001" dependenciesKind="dependent dependent dependent"/>
+    <InitialUnknown valueReference="121" dependencies="1 103 100001" dependenciesKind="dependent dependent dependent"/>
+    <InitialUnknown valueReference="122" dependencies="1 103 100001" dependenciesKind="dependent dependent dependent"/>
+    <InitialUnknown valueReference="123" dependencies="1 103 100001" dependenciesKind="dependent dependent dependent"/>
     <InitialUnknown valueReference="124" dependencies="1 18 22 26 30 32 33 35 83 84 85 102 100001" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="125" dependencies="1 18 22 26 30 32 33 35 83 84 85 102 100001" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="126" dependencies="1 18 22 26 30 32 33 35 83 84 85 102 100001" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -450,30 +450,30 @@
     <InitialUnknown valueReference="129" dependencies="1 18 22 26 30 32 33 35 83 84 85 102 100001" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="130" dependencies="1 18 22 26 30 32 33 35 83 84 85 102 100001" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="131" dependencies="1 18 22 26 30 32 33 35 83 84 85 102 100001" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="132" dependencies="100001" dependenciesKind="dependent"/>
-    <InitialUnknown valueReference="133" dependencies="100001" dependenciesKind="dependent"/>
-    <InitialUnknown valueReference="134" dependencies="100001" dependenciesKind="dependent"/>
-    <InitialUnknown valueReference="135" dependencies="100001" dependenciesKind="dependent"/>
-    <InitialUnknown valueReference="136" dependencies="100001" dependenciesKind="dependent"/>
-    <InitialUnknown valueReference="137" dependencies="100001" dependenciesKind="dependent"/>
-    <InitialUnknown valueReference="138" dependencies="100001" dependenciesKind="dependent"/>
-    <InitialUnknown valueReference="139" dependencies="100001" dependenciesKind="dependent"/>
-    <InitialUnknown valueReference="140" dependencies="100001" dependenciesKind="dependent"/>
-    <InitialUnknown valueReference="141" dependencies="100001" dependenciesKind="dependent"/>
-    <InitialUnknown valueReference="142" dependencies="100001" dependenciesKind="dependent"/>
-    <InitialUnknown valueReference="143" dependencies="100001" dependenciesKind="dependent"/>
-    <InitialUnknown valueReference="144" dependencies="100001" dependenciesKind="dependent"/>
-    <InitialUnknown valueReference="145" dependencies="100001" dependenciesKind="dependent"/>
-    <InitialUnknown valueReference="146" dependencies="100001" dependenciesKind="dependent"/>
-    <InitialUnknown valueReference="147" dependencies="100001" dependenciesKind="dependent"/>
-    <InitialUnknown valueReference="148" dependencies="100001" dependenciesKind="dependent"/>
-    <InitialUnknown valueReference="149" dependencies="100001" dependenciesKind="dependent"/>
-    <InitialUnknown valueReference="150" dependencies="100001" dependenciesKind="dependent"/>
-    <InitialUnknown valueReference="151" dependencies="100001" dependenciesKind="dependent"/>
-    <InitialUnknown valueReference="152" dependencies="100001 100003" dependenciesKind="dependent dependent"/>
-    <InitialUnknown valueReference="153" dependencies="100001 100003" dependenciesKind="dependent dependent"/>
-    <InitialUnknown valueReference="154" dependencies="100001 100003" dependenciesKind="dependent dependent"/>
-    <InitialUnknown valueReference="155" dependencies="100001 100003" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="132" dependencies="103 100001" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="133" dependencies="103 100001" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="134" dependencies="103 100001" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="135" dependencies="103 100001" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="136" dependencies="103 100001" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="137" dependencies="103 100001" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="138" dependencies="103 100001" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="139" dependencies="103 100001" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="140" dependencies="103 100001" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="141" dependencies="103 100001" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="142" dependencies="103 100001" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="143" dependencies="103 100001" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="144" dependencies="103 100001" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="145" dependencies="103 100001" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="146" dependencies="103 100001" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="147" dependencies="103 100001" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="148" dependencies="103 100001" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="149" dependencies="103 100001" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="150" dependencies="103 100001" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="151" dependencies="103 100001" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="152" dependencies="1 68 69 70 71 72 73 74 75 76 77 78 79 80 81 103 212 213 215 100001 100003 100004 100005" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="153" dependencies="1 68 69 70 71 72 73 74 75 76 77 78 79 80 81 103 212 213 215 100001 100003 100004 100005" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="154" dependencies="1 68 69 70 71 72 73 74 75 76 77 78 79 80 81 103 212 213 215 100001 100003 100004 100005" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="155" dependencies="1 68 69 70 71 72 73 74 75 76 77 78 79 80 81 103 212 213 215 100001 100003 100004 100005" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="156" dependencies="100001" dependenciesKind="dependent"/>
     <InitialUnknown valueReference="157" dependencies="100001" dependenciesKind="dependent"/>
     <InitialUnknown valueReference="158" dependencies="100001" dependenciesKind="dependent"/>
@@ -482,18 +482,18 @@
     <InitialUnknown valueReference="161" dependencies="70 71 72 73 74 75 76 77 78 79 80 81 100001" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="162" dependencies="70 71 72 73 74 75 76 77 78 79 80 81 100001" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="163" dependencies="70 71 72 73 74 75 76 77 78 79 80 81 100001" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="164" dependencies="100001 100003" dependenciesKind="dependent dependent"/>
-    <InitialUnknown valueReference="165" dependencies="100001 100003" dependenciesKind="dependent dependent"/>
-    <InitialUnknown valueReference="166" dependencies="100001 100003" dependenciesKind="dependent dependent"/>
-    <InitialUnknown valueReference="167" dependencies="100001 100003" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="164" dependencies="1 68 69 70 71 72 73 74 75 76 77 78 79 80 81 103 212 213 215 100001 100003 100004 100005" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="165" dependencies="1 68 69 70 71 72 73 74 75 76 77 78 79 80 81 103 212 213 215 100001 100003 100004 100005" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="166" dependencies="1 68 69 70 71 72 73 74 75 76 77 78 79 80 81 103 212 213 215 100001 100003 100004 100005" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="167" dependencies="1 68 69 70 71 72 73 74 75 76 77 78 79 80 81 103 212 213 215 100001 100003 100004 100005" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="168" dependencies="100001" dependenciesKind="dependent"/>
     <InitialUnknown valueReference="169" dependencies="100001" dependenciesKind="dependent"/>
     <InitialUnknown valueReference="170" dependencies="100001" dependenciesKind="dependent"/>
     <InitialUnknown valueReference="171" dependencies="100001" dependenciesKind="dependent"/>
-    <InitialUnknown valueReference="172" dependencies="100001 100003" dependenciesKind="dependent dependent"/>
-    <InitialUnknown valueReference="173" dependencies="100001 100003" dependenciesKind="dependent dependent"/>
-    <InitialUnknown valueReference="174" dependencies="100001 100003" dependenciesKind="dependent dependent"/>
-    <InitialUnknown valueReference="175" dependencies="100001 100003" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="172" dependencies="1 28 38 68 69 70 71 72 73 74 75 76 77 78 79 80 81 103 212 213 215 100001 100003 100004 100005" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="173" dependencies="1 28 38 68 69 70 71 72 73 74 75 76 77 78 79 80 81 103 212 213 215 100001 100003 100004 100005" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="174" dependencies="1 28 38 68 69 70 71 72 73 74 75 76 77 78 79 80 81 103 212 213 215 100001 100003 100004 100005" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="175" dependencies="1 28 38 68 69 70 71 72 73 74 75 76 77 78 79 80 81 103 212 213 215 100001 100003 100004 100005" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="176" dependencies="100001" dependenciesKind="dependent"/>
     <InitialUnknown valueReference="177" dependencies="100001" dependenciesKind="dependent"/>
     <InitialUnknown valueReference="178" dependencies="100001" dependenciesKind="dependent"/>
@@ -526,12 +526,12 @@
     <InitialUnknown valueReference="205" dependencies="100001" dependenciesKind="dependent"/>
     <InitialUnknown valueReference="206" dependencies="100001" dependenciesKind="dependent"/>
     <InitialUnknown valueReference="207" dependencies="100001" dependenciesKind="dependent"/>
-    <InitialUnknown valueReference="208" dependencies="103 100001" dependenciesKind="dependent dependent"/>
-    <InitialUnknown valueReference="209" dependencies="100001" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="208" dependencies="18 22 26 30 32 33 35 99 100 101 103 100001" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="209" dependencies="1 71 72 103 105 106 107 108 100001" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="210" dependencies="100001" dependenciesKind="dependent"/>
     <InitialUnknown valueReference="211" dependencies="100001" dependenciesKind="dependent"/>
-    <InitialUnknown valueReference="216" dependencies="100001 100003" dependenciesKind="dependent dependent"/>
-    <InitialUnknown valueReference="217" dependencies="100001 100003" dependenciesKind="dependent dependent"/>
-    <InitialUnknown valueReference="218" dependencies="100001 100003" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="216" dependencies="71 72 75 77 100001 100003" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="217" dependencies="71 75 77 100001 100003" dependenciesKind="dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="218" dependencies="72 75 77 100001 100003" dependenciesKind="dependent dependent dependent dependent dependent"/>
   </ModelStructure>
 </fmiModelDescription>

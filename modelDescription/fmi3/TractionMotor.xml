@@ -188,7 +188,7 @@
     <InitialUnknown valueReference="35" dependencies="" dependenciesKind=""/>
     <InitialUnknown valueReference="36" dependencies="" dependenciesKind=""/>
     <InitialUnknown valueReference="37" dependencies="" dependenciesKind=""/>
-    <InitialUnknown valueReference="38" dependencies="16 18 31 100000 200000" dependenciesKind="dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="38" dependencies="3 4 5 9 16 21 22 31 100000 200000" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="39" dependencies="9 10 21 31 100000 200000" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="40" dependencies="" dependenciesKind=""/>
     <InitialUnknown valueReference="41" dependencies="" dependenciesKind=""/>

@@ -6,7 +6,8 @@
 //! f_c ∓ f₁, and at the rotation sidebands f₁ ∓ f_g, f₁ ∓ 2 f_g (gear) and f₁ ∓ f_p
 //! (pinion = rotor), and the gear's modulation of the mesh sidebands (f_c ∓ f₁) ∓ f_g, each
 //! in dB below the fundamental and over the noise around it; and the mesh force's lines at
-//! f_c, its gear sidebands f_c ∓ f_g, and the rotation orders of gear and pinion.
+//! f_c, its gear sidebands f_c ∓ f_g, and the rotation orders of gear and pinion; then the
+//! gear's rotation comb, which a damaged tooth fills, faulty against healthy.
 
 use crate::analysis::{dominant_frequency, line, mean, window};
 use crate::error::{Error, Result};
@@ -29,7 +30,12 @@ const SYSTEMS: [(&str, &str); 2] = [("h", "healthy"), ("f", "faulty")];
 /// What one system shows: its frequencies and, per line, (name, Hz, amplitude, ratio).
 struct Signature {
     f1: f64,
+    fg: f64,
     fundamental: f64,
+    /// The stator current and the mesh force after the settling, and their step.
+    i_s: Vec<f64>,
+    mesh_force: Vec<f64>,
+    dt: f64,
     current: Vec<(String, f64, f64, f64)>,
     mesh: Vec<(String, f64, f64, f64)>,
     described: String,
@@ -41,7 +47,7 @@ fn signature(dir: &Path, table: &Table, prefix: &str) -> Result<Signature> {
     let dt = table.step()?;
     let col =
         |name: &str| -> Result<&[f64]> { Ok(&table.col(&format!("{prefix}_{name}"))?[r.clone()]) };
-    let (i_s, omega, mesh) = (
+    let (i_s, omega, force) = (
         col("motor1.i_s_a")?,
         col("motor1.omega_rotor")?,
         col("car.F_mesh1")?,
@@ -87,7 +93,7 @@ fn signature(dir: &Path, table: &Table, prefix: &str) -> Result<Signature> {
         ],
     )?;
     let mesh = measure(
-        mesh,
+        force,
         &[
             ("f_c", fc),
             ("f_g", fg),
@@ -108,12 +114,105 @@ fn signature(dir: &Path, table: &Table, prefix: &str) -> Result<Signature> {
     );
     Ok(Signature {
         f1,
+        fg,
         fundamental,
+        i_s: i_s.to_vec(),
+        mesh_force: force.to_vec(),
+        dt,
         current,
         mesh,
         described,
     })
 }
+
+/// The gear's rotation orders a damaged tooth fills: k·f_g (k = 1 … [`COMB`]) in the mesh
+/// force and k·f_g ∓ f₁ in the stator current, faulty against healthy. A comb of lines
+/// 10 Hz apart is its own neighbourhood, so the fault is read as the change of each line's
+/// amplitude, not as its ratio over the noise around it.
+fn comb_section(md: &mut String, sigs: &[Signature]) -> Result<()> {
+    let (h, f) = (&sigs[0], &sigs[1]);
+    // Healthy: its amplitude and the noise floor around it; faulty: its amplitude.
+    let healthy = |x: &[f64], dt: f64, freq: f64| line(x, dt, freq, TOL).map(|(a, r)| (a, a / r));
+    let amplitude = |x: &[f64], dt: f64, freq: f64| line(x, dt, freq, TOL).map(|(a, _)| a);
+    let mut current = Vec::new();
+    let mut force = Vec::new();
+    for k in 1..=COMB {
+        let kg = k as f64 * h.fg;
+        for freq in [kg - h.f1, kg + h.f1] {
+            // Away from the fundamental and from 0 Hz, where the lines cannot be read.
+            if freq.abs() < 6.0 || (freq.abs() - h.f1).abs() < 2.0 {
+                continue;
+            }
+            let (a, b) = (
+                healthy(&h.i_s, h.dt, freq.abs()).map_err(Error::Data)?,
+                amplitude(&f.i_s, f.dt, freq.abs()).map_err(Error::Data)?,
+            );
+            current.push((
+                format!("{k} f_g {} f₁", if freq < kg { "−" } else { "+" }),
+                freq.abs(),
+                a,
+                b,
+            ));
+        }
+        let (a, b) = (
+            healthy(&h.mesh_force, h.dt, kg).map_err(Error::Data)?,
+            amplitude(&f.mesh_force, f.dt, kg).map_err(Error::Data)?,
+        );
+        force.push((format!("{k} f_g"), kg, a, b));
+    }
+    let db = |a: f64, b: f64| 20.0 * (b / a).log10();
+    let _ = writeln!(
+        md,
+        "\n## The gear's rotation comb, faulty against healthy\n\nThe lines k·f_g (k = 1 … {COMB}) of the mesh force and k·f_g ∓ f₁ of the stator current, where the faulty one is at least {RISE} dB above the healthy one and {VISIBLE}× above the healthy noise floor around it (dB of the stator current below its fundamental):\n"
+    );
+    for (what, lines, unit, reference) in [
+        ("mesh force", &force, "N", None),
+        ("stator current", &current, "A", Some(f.fundamental)),
+    ] {
+        // Risen by RISE over the healthy line, and VISIBLE times above the healthy noise
+        // floor around it (two noise readings differ by a few dB).
+        let mut up: Vec<&(String, f64, (f64, f64), f64)> = lines
+            .iter()
+            .filter(|(_, _, (a, floor), b)| db(*a, *b) >= RISE && *b >= VISIBLE * floor)
+            .collect();
+        let count = up.len();
+        up.sort_by(|x, y| db(y.2.0, y.3).total_cmp(&db(x.2.0, x.3)));
+        let risen: Vec<String> = up
+            .into_iter()
+            .take(SHOWN)
+            .map(|(name, freq, (a, _), b)| {
+                let below = reference.map_or(String::new(), |r| {
+                    format!(", {:.1} dB", 20.0 * (b / r).log10())
+                });
+                format!(
+                    "{name} ({freq:.1} Hz): {a:.3} → {b:.3} {unit} ({:+.1} dB{below})",
+                    db(*a, *b)
+                )
+            })
+            .collect();
+        let _ = writeln!(
+            md,
+            "- {what}: {}",
+            if risen.is_empty() {
+                "none".to_string()
+            } else {
+                format!(
+                    "{count} of {} lines, the largest rises: {}",
+                    lines.len(),
+                    risen.join("; ")
+                )
+            }
+        );
+    }
+    Ok(())
+}
+
+/// Rotation orders of the gear read for a fault's comb.
+const COMB: usize = 20;
+/// The rise of a comb line, faulty over healthy, that counts as the fault's, dB.
+const RISE: f64 = 6.0;
+/// Risen lines named in the report, the largest first.
+const SHOWN: usize = 6;
 
 /// `DIR/report.md` of a gear-fault run; returns its text.
 pub fn report(dir: &Path) -> Result<String> {
@@ -174,6 +273,7 @@ pub fn report(dir: &Path) -> Result<String> {
             cell(&sigs[1])
         );
     }
+    comb_section(&mut md, &sigs)?;
     let visible: Vec<String> = SYSTEMS
         .iter()
         .zip(&sigs)
@@ -196,7 +296,7 @@ pub fn report(dir: &Path) -> Result<String> {
         .collect();
     let _ = writeln!(
         md,
-        "\nVisible in the stator current ({VISIBLE}× over the noise): {}.",
+        "\nLines of the tables above visible in the stator current ({VISIBLE}× over the noise around them): {}.",
         visible.join("; ")
     );
     let path = dir.join("report.md");

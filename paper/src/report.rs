@@ -140,6 +140,9 @@ pub struct Comparison {
     pub paper: String,
     pub basis: Basis,
     pub above: Vec<[String; 2]>,
+    /// How far above: the first value must exceed the second by this fraction of it.
+    #[serde(default)]
+    pub margin: f64,
 }
 
 impl Expected {
@@ -501,7 +504,10 @@ pub fn paper_cycle(dir: &Path, expected: &Expected, figures: &[PathBuf]) -> Resu
         let holds: Option<bool> = c
             .above
             .iter()
-            .map(|[a, b]| Some(value_of(a)? > value_of(b)?))
+            .map(|[a, b]| {
+                let (a, b) = (value_of(a)?, value_of(b)?);
+                Some(a > b + c.margin * b.abs())
+            })
             .collect::<Option<Vec<bool>>>()
             .map(|v| v.iter().all(|&x| x));
         let (ours, ok) = match holds {
@@ -671,71 +677,95 @@ fn grid_section(md: &mut String, run: &Run) -> Result<()> {
     Ok(())
 }
 
-/// The rotor currents in rotor coordinates (`motor1.i_rr_a`, as Figs. 15–17 show them):
-/// their frequency in each phase against the slip frequency of the run (`motor1.f_slip`)
-/// and the stator's.
+/// The rotor currents in rotor coordinates (`motor1.i_rr_a/b/c`, as Figs. 15–17 show
+/// them): in each phase, the frequency at which their space vector turns against the slip
+/// frequency of the run, the stator current vector's frequency less n_p times the rotor's
+/// rotation frequency, and the verdict.
 fn rotor_frame_section(md: &mut String, run: &Run) {
-    let (Ok((t, x)), Ok((ts, slip)), Ok((_, fs))) = (
-        run.series("motor1.i_rr_a"),
-        run.series("motor1.f_slip"),
-        run.series("motor1.f_s"),
+    let three = |name: &str| -> Option<(&[f64], [&[f64]; 3])> {
+        let (t, a) = run.series(&format!("{name}_a")).ok()?;
+        let b = run.series(&format!("{name}_b")).ok()?.1;
+        let c = run.series(&format!("{name}_c")).ok()?.1;
+        Some((t, [a, b, c]))
+    };
+    let (Some((t, rr)), Some((_, is)), Ok((tw, omega)), Ok(dt)) = (
+        three("motor1.i_rr"),
+        three("motor1.i_s"),
+        run.series("motor1.omega_rotor"),
+        run.step("motor1.i_rr_a"),
     ) else {
         return;
     };
-    let Ok(dt) = run.step("motor1.i_rr_a") else {
+    let n_p = run
+        .parameters
+        .as_ref()
+        .ok()
+        .and_then(|p| p.get("motor1.n_p").copied());
+    let Some(n_p) = n_p else {
         return;
     };
     let _ = writeln!(
         md,
-        "\n## Rotor currents in rotor coordinates\n\nFigs. 15–17 show the rotor currents as the rotor's own phases carry them (`i_rr_a/b/c`): at the slip frequency, well below the stator's. Per phase, from its third second on: the frequency of `i_rr_a` (its crossings of its mean after a 50 ms moving average; none where the phase holds less than a period) against the mean slip frequency the motor reports (`f_slip`, f_s − n_p f_r) and the stator frequency.\n\n| phase | rotor current frequency | slip frequency | stator frequency |\n|---|---|---|---|"
+        "\n## Rotor currents in rotor coordinates\n\nFigs. 15–17 show the rotor currents as the rotor's own phases carry them (`i_rr_a/b/c`): at the slip frequency, well below the stator's. Per phase, from its third second on: the frequency at which the rotor current's space vector turns, against the slip frequency of the run (the stator current vector's frequency less n_p = {n_p} times the rotor's rotation frequency); they agree within 0.01 Hz or 2 %.\n\n| phase | rotor current frequency | slip frequency | stator frequency | agree |\n|---|---|---|---|---|"
     );
     for (k, (name, start)) in run.phases.iter().enumerate() {
         let end = run.phases.get(k + 1).map_or(run.end, |p| p.1);
-        let r = window(t, start + 2.0, end);
-        let rs = window(ts, start + 2.0, end);
-        if r.len() < 4 || rs.is_empty() {
+        let (r, rw) = (window(t, start + 2.0, end), window(tw, start + 2.0, end));
+        if r.len() < 4 || rw.is_empty() {
             continue;
         }
-        let f_rotor = crossing_frequency(&x[r.clone()], dt);
+        let f_rr = vector_frequency(rr.map(|x| &x[r.clone()]), dt, true);
+        let f_s = vector_frequency(is.map(|x| &x[r.clone()]), dt, false);
+        let slip = f_s - n_p * mean(&omega[rw]) / (2.0 * PI);
+        let agree = (f_rr - slip).abs() <= (0.02 * slip.abs()).max(0.01);
         let _ = writeln!(
             md,
-            "| {name} | {} | {:.2} Hz | {:.2} Hz |",
-            f_rotor.map_or("— (no full period)".to_string(), |f| format!("{f:.2} Hz")),
-            mean(&slip[rs.clone()]).abs(),
-            mean(&fs[rs]).abs()
+            "| {name} | {f_rr:.3} Hz | {slip:.3} Hz | {f_s:.2} Hz | {} |",
+            if agree { "yes" } else { "**no**" }
         );
     }
 }
 
-/// The frequency of `x` from its rising crossings of its mean after a 50 ms moving
-/// average, with a hysteresis of half its RMS about it so that the ripple cannot add
-/// crossings (between the first and the last); `None` without two of them.
-fn crossing_frequency(x: &[f64], dt: f64) -> Option<f64> {
-    // A 50 ms moving average first: the switching and torque-band ripple ride on the slip
-    // frequency's few hertz.
-    let n = ((0.05 / dt).round() as usize).clamp(1, x.len());
-    let mut sum: f64 = x[..n].iter().sum();
-    let mut smooth = vec![sum / n as f64];
-    for k in n..x.len() {
-        sum += x[k] - x[k - n];
-        smooth.push(sum / n as f64);
-    }
-    let x = &smooth[..];
-    let m = mean(x);
-    let band = 0.5 * (x.iter().map(|v| (v - m).powi(2)).sum::<f64>() / x.len() as f64).sqrt();
-    let (mut armed, mut rising) = (false, Vec::new());
-    for (k, w) in x.windows(2).enumerate() {
-        if w[1] < m - band {
-            armed = true;
-        } else if armed && w[0] < m + band && w[1] >= m + band {
-            armed = false;
-            rising.push((k as f64 + (m + band - w[0]) / (w[1] - w[0])) * dt);
+/// The frequency, Hz, at which the space vector of the three phases `abc` (sampled every
+/// `dt`) turns: the least-squares slope of its unwrapped angle (positive = forward); with
+/// `smoothed` after a 20 ms moving average, for frequencies well below 50 Hz.
+fn vector_frequency(abc: [&[f64]; 3], dt: f64, smoothed: bool) -> f64 {
+    // With `smoothed`, a 20 ms moving average of each phase first: the switching ripple
+    // can carry a small vector (a light load's rotor current) round the origin.
+    let m = if smoothed {
+        ((0.02 / dt).round() as usize).max(1)
+    } else {
+        1
+    };
+    let smooth = |x: &[f64]| -> Vec<f64> {
+        let m = m.min(x.len().max(1));
+        let mut sum: f64 = x[..m.min(x.len())].iter().sum();
+        let mut out = vec![sum / m as f64];
+        for k in m..x.len() {
+            sum += x[k] - x[k - m];
+            out.push(sum / m as f64);
         }
+        out
+    };
+    let [a, b, c] = abc.map(smooth);
+    let n = a.len().min(b.len()).min(c.len());
+    let (mut last, mut turns) = (0.0, 0.0);
+    let (mut st, mut sx, mut stt, mut stx) = (0.0, 0.0, 0.0, 0.0);
+    for k in 0..n {
+        let angle = (3f64.sqrt() * (b[k] - c[k])).atan2(2.0 * a[k] - b[k] - c[k]);
+        if k > 0 {
+            let d = angle - last;
+            turns -= (d / (2.0 * PI)).round();
+        }
+        last = angle;
+        let (tk, xk) = (k as f64 * dt, angle + 2.0 * PI * turns);
+        st += tk;
+        sx += xk;
+        stt += tk * tk;
+        stx += tk * xk;
     }
-    match rising.as_slice() {
-        [first, .., last] => Some((rising.len() - 1) as f64 / (last - first)),
-        _ => None,
-    }
+    let nf = n as f64;
+    (nf * stx - st * sx) / (nf * stt - st * st) / (2.0 * PI)
 }
 
 /// Where the paper's own numbers disagree, and what we took.
@@ -793,6 +823,26 @@ mod tests {
                 let [lo, hi] = q.band;
                 assert!(lo <= x && x <= hi, "{}: {x} outside [{lo}, {hi}]", q.name);
             }
+        }
+    }
+
+    #[test]
+    fn a_space_vector_turns_at_the_phases_frequency_and_sense() {
+        // A balanced set at 2 Hz with a 50 % ripple at 3 kHz, forward and backward.
+        let dt = 2e-4;
+        for f in [2.0, -2.0, 0.05] {
+            let phase = |k: usize, shift: f64| {
+                let t = k as f64 * dt;
+                10.0 * (2.0 * PI * f * t - shift).cos()
+                    + 5.0 * (2.0 * PI * 3000.0 * t + shift).sin()
+            };
+            let n = 100_000;
+            let abc: Vec<Vec<f64>> = [0.0, 2.0 * PI / 3.0, 4.0 * PI / 3.0]
+                .iter()
+                .map(|&s| (0..n).map(|k| phase(k, s)).collect())
+                .collect();
+            let got = vector_frequency([&abc[0], &abc[1], &abc[2]], dt, true);
+            assert!((got - f).abs() < 1e-3, "{got} Hz against {f} Hz");
         }
     }
 

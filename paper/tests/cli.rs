@@ -180,7 +180,7 @@ fn lines_refuses_a_short_row_and_a_frequency_without_a_noise_estimate() {
     assert_eq!(lines(&["706"]).0, Some(0));
     let e = one_line_failure(lines(&["48.8", "24.4"]));
     assert!(
-        e.contains("no ±2 Hz window for the noise around 48.8 Hz fits within ±15 % of it"),
+        e.contains("no ±2 Hz window for the noise around 48.8 Hz fits within ±7.3 Hz of it"),
         "{e}"
     );
     let mut text = std::fs::read_to_string(&csv_path).unwrap();
@@ -356,5 +356,14 @@ fn gear_fault_reports_known_lines_in_db_below_the_fundamental() {
         (third[1].0 / (20.0 * hann(3.0 * fg)) - 1.0).abs() < 0.05,
         "{third:?}"
     );
-    assert!(md.contains("Visible in the stator current (3× over the noise): healthy: f_c − f₁; faulty: f_c − f₁."), "{md}");
+    assert!(
+        md.contains("visible in the stator current (3× over the noise around them): healthy: f_c − f₁; faulty: f_c − f₁."),
+        "{md}"
+    );
+    // The faulty mesh force's 3 f_g is the one comb line that rose; the current's none.
+    assert!(
+        md.contains("- mesh force: 1 of 20 lines, the largest rises: 3 f_g"),
+        "{md}"
+    );
+    assert!(md.contains("- stator current: none"), "{md}");
 }
