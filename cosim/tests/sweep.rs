@@ -782,3 +782,31 @@ fn random_and_latin_hypercube_samples_are_seeded_and_stratified() {
     );
     assert_ne!(random, lhs);
 }
+
+#[test]
+fn a_sweep_that_keeps_recordings_writes_each_cases_own() {
+    let (dir, _, _, sweep) = t_band_sweep("sweep-record", 0.2, "100.0, 200.0");
+    let text = std::fs::read_to_string(&sweep).unwrap();
+    std::fs::write(&sweep, format!("record = true\n{text}")).unwrap();
+    let out = dir.join("out");
+    ok(&cosim(&[
+        "sweep",
+        sweep.to_str().unwrap(),
+        "--output-dir",
+        out.to_str().unwrap(),
+    ]));
+    let rows = table(&out);
+    for (case, t_band) in [(0usize, 100.0), (1, 200.0)] {
+        // The scenario's recording of every step, in the case's own folder, and its run's
+        // final speed is the table's.
+        let (columns, samples) = csv(&out.join("cases").join(case.to_string()).join("m.csv"));
+        assert_eq!(samples.len(), 2001, "case {case}");
+        let v = columns.iter().position(|c| c == "car.v").unwrap();
+        let last = samples.last().unwrap()[v];
+        assert_eq!(
+            rows[&case][2],
+            format!("{last:?}"),
+            "case {case} (T_band {t_band})"
+        );
+    }
+}
