@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MotorCar" guid="{ee1bfc89-ce90-f703-ec05-a5fadfbdc626}" description="High-speed train motor car, 66 DOF (Table 2): car body, 2 bogie frames, 4 wheelsets, 8 axle boxes, 4 gearboxes, gears, pinions and motor rotors; nonlinear suspension, time-varying helical gear mesh (ISO 6336), Hertz + Polach wheel-rail contact, running resistance Eq. (15)" author="The traction-drive-fmu developers" version="0.1.0" copyright="Copyright (c) 2026 The traction-drive-fmu developers" license="MIT OR Apache-2.0 (LICENSE-MIT, LICENSE-APACHE); third-party licences in documentation/licenses/" generationTool="traction-drive-fmu fmi2 export layer 0.1.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="MotorCar" guid="{94fbc67d-c7f0-e04d-6a25-26dcb5bece76}" description="High-speed train motor car, 66 DOF (Table 2): car body, 2 bogie frames, 4 wheelsets, 8 axle boxes, 4 gearboxes, gears, pinions and motor rotors; nonlinear suspension, time-varying helical gear mesh (ISO 6336), Hertz + Polach wheel-rail contact, running resistance Eq. (15)" author="The traction-drive-fmu developers" version="0.1.0" copyright="Copyright (c) 2026 The traction-drive-fmu developers" license="MIT OR Apache-2.0 (LICENSE-MIT, LICENSE-APACHE); third-party licences in documentation/licenses/" generationTool="traction-drive-fmu fmi2 export layer 0.1.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="MotorCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -771,6 +771,9 @@
     <ScalarVariable name="fault_wheel" valueReference="6" description="Wheel of the tooth fault: 1 = pinion, 2 = gear. [E]" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="2"/>
     </ScalarVariable>
+    <ScalarVariable name="mesh_reversal" valueReference="7" description="Drives whose gear mesh bore on the flank against their motor torque at the communication point, a sum of 1, 2, 4, 8 for drives 1 to 4: the transmission error or a fault drives the mesh through zero, where real teeth with backlash would separate and rattle; the model keeps both flanks in contact and is not valid there (a warning is logged when a drive starts to). Watched only with te_grade, run-out or a tooth fault" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -877,6 +880,7 @@
       <Unknown index="209" dependencies="" dependenciesKind=""/>
       <Unknown index="210" dependencies="" dependenciesKind=""/>
       <Unknown index="211" dependencies="" dependenciesKind=""/>
+      <Unknown index="226" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="109" dependencies="103 220" dependenciesKind="dependent dependent"/>
@@ -985,6 +989,7 @@
       <Unknown index="216" dependencies="71 72 75 77 220 222" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="217" dependencies="71 75 77 220 222" dependenciesKind="dependent dependent dependent dependent dependent"/>
       <Unknown index="218" dependencies="72 75 77 220 222" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="226" dependencies="220" dependenciesKind="dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

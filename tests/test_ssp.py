@@ -11,6 +11,7 @@ import subprocess
 import zipfile
 
 import numpy as np
+from fmpy import read_model_description
 from fmpy.ssp.simulation import simulate_ssp
 from fmpy.ssp.ssd import Parameter, ParameterSet, read_ssd
 from fmpy.util import read_csv
@@ -65,7 +66,10 @@ def test_ssp_carries_values_experiment_units_and_outputs_and_runs_like_cosim_jac
     assert {"N.m", "rad/s", "A", "m/s", "kg"} <= units
     car = root.find("ssd:System/ssd:Elements/ssd:Component[@name='car']", NS)
     kinds = {c.get("name"): c.get("kind") for c in car.findall("ssd:Connectors/ssd:Connector", NS)}
-    assert kinds["v"] == "output" and kinds["T_m1"] == "input" and len(kinds) == 4 + 103
+    # Every output of the car's model description is a connector, and its four connected
+    # inputs.
+    outputs = sum(v.causality == "output" for v in read_model_description(car_fmu).modelVariables)
+    assert kinds["v"] == "output" and kinds["T_m1"] == "input" and len(kinds) == 4 + outputs
     assert car.find("ssd:Connectors/ssd:Connector[@name='v']/ssc:Real", NS).get("unit") == "m/s"
 
     n = min(len(theirs), len(ours) - 1)

@@ -78,6 +78,21 @@ impl Drive {
         (k, dk, e, de)
     }
 
+    /// Whether the mesh of drive `j` bears on the flank against its motor torque `t_m`
+    /// (N·m, above 1 N·m either way): the transmission error drives the mesh through zero,
+    /// where teeth with backlash would separate and strike the other flank (rattle), and this
+    /// model, with both flanks in contact, is no longer valid. Only pairs with excitations
+    /// are watched (without them the mesh follows the torque).
+    pub fn flank_reversed(&self, j: usize, q: &[f64], t_m: f64) -> bool {
+        if !self.excitation[j].is_active() || t_m.abs() <= 1.0 {
+            return false;
+        }
+        let (delta, turns) = self.mesh(j, q);
+        let (_, _, e, _) = self.stiffness_and_error(j, turns);
+        let (fe, engaged) = self.engagement(delta - e);
+        engaged && fe * t_m < 0.0
+    }
+
     /// The forces of drive `j` with motor torque `t_m` into `f`, its powers into `powers`.
     #[inline]
     pub fn forces(

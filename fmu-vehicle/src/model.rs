@@ -107,6 +107,26 @@ impl MotorCar {
         v[R::W_net] = self.y[I_WORK];
     }
 
+    /// `mesh_reversal` at the communication point `t`, and a warning for each drive whose
+    /// mesh has just turned onto the flank against its torque (the output of the last step
+    /// says which were there already).
+    fn watch_flanks(&self, v: &mut Values, t: f64, ctx: &Context) {
+        let drive = &self.vehicle.drive;
+        let q = &self.y[..NQ];
+        let now = (0..4)
+            .filter(|&j| drive.flank_reversed(j, q, self.tm[j]))
+            .fold(0, |acc, j| acc | (1 << j));
+        let risen = now & !v[I::mesh_reversal];
+        for j in (0..4).filter(|j| risen & (1 << j) != 0) {
+            ctx.log.warning(&format!(
+                "t = {t:.6} s: the gear mesh of drive {} bears on the flank against its motor torque ({:.1} N.m): the transmission error drives it through zero, where teeth with backlash would rattle; this model keeps both flanks in contact and is not valid there (output mesh_reversal)",
+                j + 1,
+                self.tm[j]
+            ));
+        }
+        v[I::mesh_reversal] = now;
+    }
+
     fn is_diagnostic(vr: u32) -> bool {
         static DIAGNOSTIC: std::sync::OnceLock<Vec<bool>> = std::sync::OnceLock::new();
         let table = DIAGNOSTIC.get_or_init(|| {
@@ -248,13 +268,7 @@ impl fmi_core::Model for MotorCar {
         Ok(car)
     }
 
-    fn do_step(
-        &mut self,
-        v: &mut Values,
-        t: f64,
-        h: f64,
-        _ctx: &Context,
-    ) -> Result<(), ModelError> {
+    fn do_step(&mut self, v: &mut Values, t: f64, h: f64, ctx: &Context) -> Result<(), ModelError> {
         fmi_core::model::bounded_step(h, self.h)?;
         let tm = Self::inputs(v);
         let veh = &*self.vehicle;
@@ -313,6 +327,7 @@ impl fmi_core::Model for MotorCar {
             return Err(ModelError::Diverged { time: t + h, what });
         }
         self.write_kinematic_outputs(v);
+        self.watch_flanks(v, t + h, ctx);
         self.diagnostics_stale = true;
         self.energy_stale = true;
         Ok(())

@@ -260,4 +260,5 @@ fmi_core::variable_table! { integer: pub enum I, pub static INTEGERS {
     te_seed => V::integer_parameter("te_seed", 1, "Seed of the single pitch deviations (drive k uses te_seed + k). [E]").range(1.0, 1000000.0),
     fault_drive => V::integer_parameter("fault_drive", 1, "Drive (1-4) whose pair carries the tooth fault of fault_k_loss and fault_depth. [E]").range(1.0, 4.0),
     fault_wheel => V::integer_parameter("fault_wheel", 2, "Wheel of the tooth fault: 1 = pinion, 2 = gear. [E]").range(1.0, 2.0),
+    mesh_reversal => V::integer_output("mesh_reversal", "Drives whose gear mesh bore on the flank against their motor torque at the communication point, a sum of 1, 2, 4, 8 for drives 1 to 4: the transmission error or a fault drives the mesh through zero, where real teeth with backlash would separate and rattle; the model keeps both flanks in contact and is not valid there (a warning is logged when a drive starts to). Watched only with te_grade, run-out or a tooth fault"),
 } }

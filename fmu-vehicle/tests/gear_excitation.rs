@@ -263,3 +263,31 @@ fn run_out_and_a_tooth_fault_come_once_per_revolution_of_their_wheel() {
     // Nothing between the gear's rotation orders.
     assert!(line(k, 0.5, 69.0, 8.0, 32) < 1e-3 * line(k, 1.0, 69.0, 8.0, 32));
 }
+
+#[test]
+fn a_mesh_driven_through_zero_says_so() {
+    // At cruise (70 N·m a motor, ≈ 700 N on the mesh) the grade-6 transmission error's
+    // quasi-static force k_mean·te_mesh is ≈ 13 kN: the mesh must run through zero. At
+    // 2500 N·m (≈ 25 kN) a grade-1 pair's ≈ 2.4 kN cannot reverse it.
+    for (grade, torque, reverses) in [(6, 70.0, true), (1, 2500.0, false), (0, 70.0, false)] {
+        let mut car = Car::new(&[(R::v0, 27.5)], &[(I::te_grade, grade)]);
+        car.torque(torque);
+        let g = &vehicle(&[], &[(I::te_grade, grade)]).drive.gear;
+        let quasi_static = g.k_mean * car.get(R::te_mesh);
+        let load = torque / g.rb1;
+        assert_eq!(
+            quasi_static > load,
+            reverses,
+            "grade {grade}: {quasi_static} N against {load} N"
+        );
+        // Past the torque step's torsional transient.
+        car.run(0.3, |_| {});
+        let mut seen = 0;
+        car.run(0.2, |c| seen |= c.inst.values()[I::mesh_reversal]);
+        assert_eq!(
+            seen != 0,
+            reverses,
+            "grade {grade} at {torque} N·m: mesh_reversal {seen}"
+        );
+    }
+}

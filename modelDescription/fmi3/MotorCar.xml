@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="MotorCar" instantiationToken="{5876c4d4-8f49-df46-e19a-180bf24e23e3}" description="High-speed train motor car, 66 DOF (Table 2): car body, 2 bogie frames, 4 wheelsets, 8 axle boxes, 4 gearboxes, gears, pinions and motor rotors; nonlinear suspension, time-varying helical gear mesh (ISO 6336), Hertz + Polach wheel-rail contact, running resistance Eq. (15)" author="The traction-drive-fmu developers" version="0.1.0" copyright="Copyright (c) 2026 The traction-drive-fmu developers" license="MIT OR Apache-2.0 (LICENSE-MIT, LICENSE-APACHE); third-party licences in documentation/licenses/" generationTool="traction-drive-fmu fmi3 export layer 0.1.0 (Rust)" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="MotorCar" instantiationToken="{701dc1e6-0db7-a916-dc47-88ba18e94aad}" description="High-speed train motor car, 66 DOF (Table 2): car body, 2 bogie frames, 4 wheelsets, 8 axle boxes, 4 gearboxes, gears, pinions and motor rotors; nonlinear suspension, time-varying helical gear mesh (ISO 6336), Hertz + Polach wheel-rail contact, running resistance Eq. (15)" author="The traction-drive-fmu developers" version="0.1.0" copyright="Copyright (c) 2026 The traction-drive-fmu developers" license="MIT OR Apache-2.0 (LICENSE-MIT, LICENSE-APACHE); third-party licences in documentation/licenses/" generationTool="traction-drive-fmu fmi3 export layer 0.1.0 (Rust)" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="MotorCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -322,6 +322,7 @@
     <Int32 name="te_seed" valueReference="100004" description="Seed of the single pitch deviations (drive k uses te_seed + k). [E]" causality="parameter" variability="fixed" initial="exact" min="1" max="1000000" start="1"/>
     <Int32 name="fault_drive" valueReference="100005" description="Drive (1-4) whose pair carries the tooth fault of fault_k_loss and fault_depth. [E]" causality="parameter" variability="fixed" initial="exact" min="1" max="4" start="1"/>
     <Int32 name="fault_wheel" valueReference="100006" description="Wheel of the tooth fault: 1 = pinion, 2 = gear. [E]" causality="parameter" variability="fixed" initial="exact" min="1" max="2" start="2"/>
+    <Int32 name="mesh_reversal" valueReference="100007" description="Drives whose gear mesh bore on the flank against their motor torque at the communication point, a sum of 1, 2, 4, 8 for drives 1 to 4: the transmission error or a fault drives the mesh through zero, where real teeth with backlash would separate and rattle; the model keeps both flanks in contact and is not valid there (a warning is logged when a drive starts to). Watched only with te_grade, run-out or a tooth fault" causality="output" variability="discrete" initial="calculated"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="109" dependencies="" dependenciesKind=""/>
@@ -427,6 +428,7 @@
     <Output valueReference="209" dependencies="" dependenciesKind=""/>
     <Output valueReference="210" dependencies="" dependenciesKind=""/>
     <Output valueReference="211" dependencies="" dependenciesKind=""/>
+    <Output valueReference="100007" dependencies="" dependenciesKind=""/>
     <InitialUnknown valueReference="109" dependencies="103 100001" dependenciesKind="dependent dependent"/>
     <InitialUnknown valueReference="110" dependencies="100001" dependenciesKind="dependent"/>
     <InitialUnknown valueReference="111" dependencies="18 22 26 30 32 33 35 99 100 101 103 100001" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -533,5 +535,6 @@
     <InitialUnknown valueReference="216" dependencies="71 72 75 77 100001 100003" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="217" dependencies="71 75 77 100001 100003" dependenciesKind="dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="218" dependencies="72 75 77 100001 100003" dependenciesKind="dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="100007" dependencies="100001" dependenciesKind="dependent"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -214,6 +214,45 @@ const RISE: f64 = 6.0;
 /// Risen lines named in the report, the largest first.
 const SHOWN: usize = 6;
 
+/// A table of the lines `pick` gives each system, healthy and faulty side by side: each
+/// cell the frequency, the amplitude in `unit`, for the stator current (in A) its dB below
+/// the fundamental and whether it is visible, and the ratio over the noise around it.
+fn lines_table(
+    md: &mut String,
+    title: &str,
+    sigs: &[Signature],
+    pick: impl Fn(&Signature) -> &[(String, f64, f64, f64)],
+    unit: &str,
+) {
+    let _ = writeln!(
+        md,
+        "\n## {title}\n\n| line | {} | {} |\n|---|---|---|",
+        SYSTEMS[0].1, SYSTEMS[1].1
+    );
+    let current = unit == "A";
+    for k in 0..pick(&sigs[0]).len() {
+        let cell = |s: &Signature| {
+            let (_, f, a, r) = &pick(s)[k];
+            if current {
+                format!(
+                    "{f:.1} Hz: {a:.3} A, {:.1} dB, {r:.1}×{}",
+                    20.0 * (a / s.fundamental).log10(),
+                    if *r >= VISIBLE { " **visible**" } else { "" }
+                )
+            } else {
+                format!("{f:.1} Hz: {a:.1} {unit}, {r:.1}×")
+            }
+        };
+        let _ = writeln!(
+            md,
+            "| {} | {} | {} |",
+            pick(&sigs[0])[k].0,
+            cell(&sigs[0]),
+            cell(&sigs[1])
+        );
+    }
+}
+
 /// `DIR/report.md` of a gear-fault run; returns its text.
 pub fn report(dir: &Path) -> Result<String> {
     let table = Table::read(&dir.join("mcsa.csv"))?;
@@ -228,51 +267,19 @@ pub fn report(dir: &Path) -> Result<String> {
         let _ = writeln!(md, "- **{name}** (`{prefix}_`): {}", s.described);
         sigs.push(s);
     }
-    let _ = writeln!(
-        md,
-        "\n## Stator current of motor 1\n\n| line | {} | {} |\n|---|---|---|",
-        SYSTEMS[0].1, SYSTEMS[1].1
+    lines_table(
+        &mut md,
+        "Stator current of motor 1",
+        &sigs,
+        |s| &s.current,
+        "A",
     );
-    for k in 0..sigs[0].current.len() {
-        let cell = |s: &Signature| {
-            let (_, f, a, r) = &s.current[k];
-            format!(
-                "{f:.1} Hz: {a:.3} A, {:.1} dB, {r:.1}×{}",
-                20.0 * (a / s.fundamental).log10(),
-                if *r >= VISIBLE { " **visible**" } else { "" }
-            )
-        };
-        let _ = writeln!(
-            md,
-            "| {} | {} | {} |",
-            sigs[0].current[k].0,
-            cell(&sigs[0]),
-            cell(&sigs[1])
-        );
-    }
     let _ = writeln!(
         md,
         "| fundamental f₁ | {:.2} Hz: {:.1} A | {:.2} Hz: {:.1} A |",
         sigs[0].f1, sigs[0].fundamental, sigs[1].f1, sigs[1].fundamental
     );
-    let _ = writeln!(
-        md,
-        "\n## Mesh force of drive 1\n\n| line | {} | {} |\n|---|---|---|",
-        SYSTEMS[0].1, SYSTEMS[1].1
-    );
-    for k in 0..sigs[0].mesh.len() {
-        let cell = |s: &Signature| {
-            let (_, f, a, r) = &s.mesh[k];
-            format!("{f:.1} Hz: {a:.1} N, {r:.1}×")
-        };
-        let _ = writeln!(
-            md,
-            "| {} | {} | {} |",
-            sigs[0].mesh[k].0,
-            cell(&sigs[0]),
-            cell(&sigs[1])
-        );
-    }
+    lines_table(&mut md, "Mesh force of drive 1", &sigs, |s| &s.mesh, "N");
     comb_section(&mut md, &sigs)?;
     let visible: Vec<String> = SYSTEMS
         .iter()

@@ -353,15 +353,6 @@ impl Row<'_> {
     }
 }
 
-/// A parameter's value as a row shows it: exponent form for the very small or large.
-fn shown(x: f64) -> String {
-    if x != 0.0 && !(1e-3..1e6).contains(&x.abs()) {
-        format!("{x:e}")
-    } else {
-        format!("{x}")
-    }
-}
-
 fn band_text(q: &Quantity) -> String {
     let [lo, hi] = q.band;
     let hi = if hi.is_infinite() {
@@ -460,7 +451,7 @@ pub fn paper_cycle(dir: &Path, expected: &Expected, figures: &[PathBuf]) -> Resu
         Ok(p) => p
             .get(name)
             .map_or(format!("{name} (not in parameters.csv)"), |x| {
-                format!("{name} = {}", shown(*x))
+                format!("{name} = {}", fmi_core::error::show(*x))
             }),
         Err(_) => name.to_string(),
     };
@@ -811,17 +802,28 @@ mod tests {
         fitted.sort();
         fitted.dedup();
         assert!(fitted.len() >= 6, "{fitted:?}");
-        // Every band contains the paper's value where the paper prints one number.
+        // Every band contains the paper's value: the first number it prints, or both ends
+        // of a range it prints ("71–73 A"); "visible" rows have none.
         for q in &e.quantity {
-            let digits: String = q
+            let numbers: Vec<f64> = q
                 .paper
-                .chars()
-                .filter(|c| c.is_ascii_digit() || *c == '.')
+                .replace('−', "-")
+                .split(|c: char| !(c.is_ascii_digit() || c == '.' || c == '-'))
+                .filter_map(|w| w.trim_matches('-').parse::<f64>().ok().map(|x| (w, x)))
+                .map(|(w, x)| if w.starts_with('-') { -x } else { x })
                 .collect();
-            if let (Ok(x), false) = (digits.parse::<f64>(), q.paper.contains('–')) {
-                let x = if q.paper.contains('−') { -x } else { x };
-                let [lo, hi] = q.band;
-                assert!(lo <= x && x <= hi, "{}: {x} outside [{lo}, {hi}]", q.name);
+            let range = q.paper.contains('–');
+            let wanted: &[f64] = match numbers.len() {
+                0 => {
+                    assert_eq!(q.paper, "visible", "{}: no number in '{}'", q.name, q.paper);
+                    &[]
+                }
+                _ if range => &numbers[..2],
+                _ => &numbers[..1],
+            };
+            let [lo, hi] = q.band;
+            for x in wanted {
+                assert!(lo <= *x && *x <= hi, "{}: {x} outside [{lo}, {hi}]", q.name);
             }
         }
     }

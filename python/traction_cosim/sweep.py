@@ -75,11 +75,16 @@ def find_cosim(cosim: str | os.PathLike | None = None) -> Path:
                      "or give --cosim PATH or $COSIM")
 
 
+def _reason(r: subprocess.CompletedProcess) -> str:
+    """The one-line reason a cosim command failed: its last line on standard error."""
+    lines = r.stderr.strip().splitlines() or [f"exit status {r.returncode}"]
+    return lines[-1]
+
+
 def _cosim(cosim: Path, *args: str) -> str:
     r = subprocess.run([str(cosim), *args], capture_output=True, text=True)
     if r.returncode != 0:
-        lines = r.stderr.strip().splitlines() or [f"exit status {r.returncode}"]
-        raise SweepError(lines[-1])
+        raise SweepError(_reason(r))
     return r.stdout
 
 
@@ -144,8 +149,7 @@ def _run_case(b: Bundle, k: int) -> tuple:
     r = subprocess.run([str(base / b.cosim), "sweep", str(base / b.sweep), "--run-case", str(k)],
                        capture_output=True, text=True)
     if r.returncode != 0:
-        lines = r.stderr.strip().splitlines() or [f"exit status {r.returncode}"]
-        raise SweepError(f"case {k}: {lines[-1]}")
+        raise SweepError(f"case {k}: {_reason(r)}")
     return k, r.stdout
 
 
