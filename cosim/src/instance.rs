@@ -139,6 +139,18 @@ pub struct Instance {
     _callbacks: Option<Box<fmi2CallbackFunctions>>,
     /// FMI 3.0 takes the start time with Initialization Mode, FMI 2.0 before it.
     start_time: f64,
+    /// The booleans of a get or set as the version's C type (FMI 2.0's int, FMI 3.0's
+    /// bool), kept so that a call in the stepping loop allocates nothing.
+    booleans2: Vec<c_int>,
+    booleans3: Vec<u8>,
+}
+
+/// The first `n` elements of `buf`, grown to them if shorter.
+fn scratch<T: Default + Clone>(buf: &mut Vec<T>, n: usize) -> &mut [T] {
+    if buf.len() < n {
+        buf.resize(n, T::default());
+    }
+    &mut buf[..n]
 }
 
 // SAFETY: an instance is driven from one thread at a time (FMI's rule); the FMU declares
@@ -275,6 +287,8 @@ impl Instance {
             log,
             _callbacks: callbacks,
             start_time: 0.0,
+            booleans2: Vec::new(),
+            booleans3: Vec::new(),
         })
     }
 
@@ -403,16 +417,22 @@ impl Instance {
         assert_eq!(vrs.len(), values.len());
         let (c, n) = (self.c, vrs.len());
         // SAFETY (both arms): matching lengths (FMI 2.0's boolean is an int, FMI 3.0's a
-        // C bool).
+        // C bool), converted in the instance's scratch buffer.
         let (function, s) = match &self.fmu.api {
             Api::Fmi2(f) => {
-                let v: Vec<c_int> = values.iter().map(|&b| c_int::from(b)).collect();
+                let v = scratch(&mut self.booleans2, n);
+                v.iter_mut()
+                    .zip(values)
+                    .for_each(|(v, &b)| *v = c_int::from(b));
                 ("fmi2SetBoolean", unsafe {
                     (f.fmi2SetBoolean)(c, vrs.as_ptr(), n, v.as_ptr())
                 })
             }
             Api::Fmi3(f) => {
-                let v: Vec<u8> = values.iter().map(|&b| u8::from(b)).collect();
+                let v = scratch(&mut self.booleans3, n);
+                v.iter_mut()
+                    .zip(values)
+                    .for_each(|(v, &b)| *v = u8::from(b));
                 ("fmi3SetBoolean", unsafe {
                     (f.fmi3SetBoolean)(c, vrs.as_ptr(), n, v.as_ptr(), n)
                 })
@@ -424,18 +444,18 @@ impl Instance {
         assert_eq!(vrs.len(), out.len());
         let (c, n) = (self.c, vrs.len());
         // SAFETY (both arms): matching lengths (FMI 2.0's boolean is an int, FMI 3.0's a
-        // C bool).
+        // C bool), read into the instance's scratch buffer.
         let (function, s) = match &self.fmu.api {
             Api::Fmi2(f) => {
-                let mut v = vec![0 as c_int; n];
+                let v = scratch(&mut self.booleans2, n);
                 let s = unsafe { (f.fmi2GetBoolean)(c, vrs.as_ptr(), n, v.as_mut_ptr()) };
-                out.iter_mut().zip(&v).for_each(|(o, &x)| *o = x != 0);
+                out.iter_mut().zip(&*v).for_each(|(o, &x)| *o = x != 0);
                 ("fmi2GetBoolean", s)
             }
             Api::Fmi3(f) => {
-                let mut v = vec![0u8; n];
+                let v = scratch(&mut self.booleans3, n);
                 let s = unsafe { (f.fmi3GetBoolean)(c, vrs.as_ptr(), n, v.as_mut_ptr(), n) };
-                out.iter_mut().zip(&v).for_each(|(o, &x)| *o = x != 0);
+                out.iter_mut().zip(&*v).for_each(|(o, &x)| *o = x != 0);
                 ("fmi3GetBoolean", s)
             }
         };
