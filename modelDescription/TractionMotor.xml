@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TractionMotor" guid="{a4a85a7e-038c-0f69-6dbe-507f0f1f2dde}" description="High-speed train traction motor: dq induction machine (Eqs. 4-7), two-level VSI (U0..U7, Eq. 8), direct torque control with speed PI (Eqs. 13-14), grid power (Eq. 12)" author="The traction-drive-fmu developers" version="0.1.0" copyright="Copyright (c) 2026 The traction-drive-fmu developers" license="MIT OR Apache-2.0 (LICENSE-MIT, LICENSE-APACHE); third-party licences in documentation/licenses/" generationTool="traction-drive-fmu fmi2 export layer 0.1.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TractionMotor" guid="{10af05ec-c568-5b4d-458f-ee08ecbbfc24}" description="High-speed train traction motor: dq induction machine (Eqs. 4-7), two-level VSI (U0..U7, Eq. 8), direct torque control with speed PI (Eqs. 13-14), grid power (Eq. 12)" author="The traction-drive-fmu developers" version="0.1.0" copyright="Copyright (c) 2026 The traction-drive-fmu developers" license="MIT OR Apache-2.0 (LICENSE-MIT, LICENSE-APACHE); third-party licences in documentation/licenses/" generationTool="traction-drive-fmu fmi2 export layer 0.1.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TractionMotor" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -91,175 +91,190 @@
     <ScalarVariable name="omega_m_start" valueReference="7" description="Initial rotor speed for lumped_mechanics, rad/s, positive = forward. [E]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="rpm" min="-2000.0" max="2000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Vdc" valueReference="8" description="DC-link voltage of the two-level inverter, V. [S] CRH2 converter description (2600-3000 V)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Vdc_nom" valueReference="8" description="Rated DC-link voltage of the two-level inverter, V: the field-weakening speed omega_fw is given at it (the drive follows the input Vdc step by step). [S] CRH2 converter description (2600-3000 V)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="V" displayUnit="kV" min="10.0" max="10000.0" start="3000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="psi_ref" valueReference="9" description="Stator flux reference as power-invariant alpha-beta magnitude, Wb (= sqrt(3) x per-phase RMS, 2.425 Wb). [E] gives the 72 A no-load current psi/Ls" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Vdc_min" valueReference="9" description="Lowest DC-link voltage the inverter switches at, V: below it the pulses are blocked (undervoltage protection; status bit 1024), as with pulse_block. [E] a tenth of the rated 3000 V; EN 50163 puts the catenary&apos;s lowest non-permanent voltage at 70 % of nominal (17.5 of 25 kV), so a lower DC link is a supply fault" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="V" displayUnit="kV" min="1.0" max="10000.0" start="300.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi_ref" valueReference="10" description="Stator flux reference as power-invariant alpha-beta magnitude, Wb (= sqrt(3) x per-phase RMS, 2.425 Wb). [E] gives the 72 A no-load current psi/Ls" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Wb" min="0.01" max="100.0" start="4.2"/>
     </ScalarVariable>
-    <ScalarVariable name="psi_band" valueReference="10" description="Half width of the two-level flux hysteresis band, Wb. [M] Simscape DTC default" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="psi_band" valueReference="11" description="Half width of the two-level flux hysteresis band, Wb. [M] Simscape DTC default" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Wb" min="1e-5" max="1.0" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="T_band" valueReference="11" description="Half width of the three-level torque hysteresis band, N.m. [E] reproduces the +-150 N.m ripple of Fig. 8" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="T_band" valueReference="12" description="Half width of the three-level torque hysteresis band, N.m. [E] reproduces the +-150 N.m ripple of Fig. 8" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0.1" max="100000.0" start="150.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Ts" valueReference="12" description="DTC sample time (flux/torque estimation, comparators, switching table, speed PI), s. [E] 50 us and above inflate the cruise rotor current beyond 13 A" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Ts" valueReference="13" description="DTC sample time (flux/torque estimation, comparators, switching table, speed PI), s. [E] 50 us and above inflate the cruise rotor current beyond 13 A" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" displayUnit="us" min="1e-7" max="0.001" start="2e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="Kp" valueReference="13" description="Proportional gain of the speed PI, N.m per rad/s. [E]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Kp" valueReference="14" description="Proportional gain of the speed PI, N.m per rad/s. [E]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0.0" max="1000000.0" start="900.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Ki" valueReference="14" description="Integral gain of the speed PI, N.m per rad. [E]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Ki" valueReference="15" description="Integral gain of the speed PI, N.m per rad. [E]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="0.0" max="100000000.0" start="450.0"/>
     </ScalarVariable>
-    <ScalarVariable name="T_max" valueReference="15" description="Largest torque of the envelope (constant-torque region, motoring and braking), N.m. [E] the paper&apos;s +-2500 N.m plateaus" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="T_max" valueReference="16" description="Largest torque of the envelope (constant-torque region, motoring and braking), N.m. [E] the paper&apos;s +-2500 N.m plateaus" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" displayUnit="kN.m" min="1.0" max="100000.0" start="2500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_bias" valueReference="16" description="Time constant of the torque-bias integrator that centres the three-level torque hysteresis on the reference (mean torque = reference), s; 0 = off (the paper&apos;s plain comparator, mean torque half a band low). [E]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tau_bias" valueReference="17" description="Time constant of the torque-bias integrator that centres the three-level torque hysteresis on the reference (mean torque = reference), s; 0 = off (the paper&apos;s plain comparator, mean torque half a band low). [E]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" displayUnit="ms" min="0.0" max="10.0" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="P_max" valueReference="17" description="Rated mechanical power per motor, motoring and regenerative braking (constant-power region above omega_base = P_max/T_max), W. [M] CRH380A: 9.6 MW over the 24 motors of its 8-car 6M2T set; with T_max the base speed is 160 rad/s (104 km/h), above the paper&apos;s 100 km/h" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P_max" valueReference="18" description="Rated mechanical power per motor, motoring and regenerative braking (constant-power region above omega_base = P_max/T_max), W. [M] CRH380A: 9.6 MW over the 24 motors of its 8-car 6M2T set; with T_max the base speed is 160 rad/s (104 km/h), above the paper&apos;s 100 km/h" causality="parameter" variability="fixed" initial="exact">
       <Real unit="W" displayUnit="kW" min="1000.0" max="100000000.0" start="400000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="omega_max" valueReference="18" description="Maximum rotor speed of the envelope, rad/s (beyond it the status output and a warning say so). [S] CRH380A&apos;s 350 km/h design operating speed through r0 = 0.43 m and the 69/29 gear: 537.95 rad/s, 5137 rpm" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="omega_max" valueReference="19" description="Maximum rotor speed of the envelope, rad/s (beyond it the status output and a warning say so). [S] CRH380A&apos;s 350 km/h design operating speed through r0 = 0.43 m and the 69/29 gear: 537.95 rad/s, 5137 rpm" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="rpm" min="1.0" max="2000.0" start="538.0"/>
     </ScalarVariable>
-    <ScalarVariable name="I_max" valueReference="19" description="Stator current limit, as the phase amplitude of the current space vector (sqrt(2/3)|i_alpha_beta|, = sqrt(2) x RMS in steady state), A; the steady-state torque limit uses 90 % of it, the current guard acts at it. [E] about twice the 284 A amplitude (201 A RMS) at 2500 N.m, within a 1200 A IGBT module&apos;s rating" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="I_max" valueReference="20" description="Stator current limit, as the phase amplitude of the current space vector (sqrt(2/3)|i_alpha_beta|, = sqrt(2) x RMS in steady state), A; the steady-state torque limit uses 90 % of it, the current guard acts at it. [E] about twice the 284 A amplitude (201 A RMS) at 2500 N.m, within a 1200 A IGBT module&apos;s rating" causality="parameter" variability="fixed" initial="exact">
       <Real unit="A" min="1.0" max="100000.0" start="600.0"/>
     </ScalarVariable>
-    <ScalarVariable name="k_u" valueReference="20" description="Voltage margin of field weakening: the flux reference is k_u x the flux that the inverter&apos;s circular-path voltage 0.907 x sqrt(2/3) Vdc can drive at the rotor&apos;s electrical speed (the rest covers slip, stator resistance and torque dynamics). [E]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k_u" valueReference="21" description="Voltage margin of field weakening: the flux reference is k_u x the flux that the inverter&apos;s circular-path voltage 0.907 x sqrt(2/3) Vdc can drive at the rotor&apos;s electrical speed (the rest covers slip, stator resistance and torque dynamics). [E]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.1" max="1.0" start="0.9"/>
     </ScalarVariable>
-    <ScalarVariable name="k_po" valueReference="21" description="Pull-out margin: the torque limit never exceeds k_po x the pull-out torque at the present flux reference. [E]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k_po" valueReference="22" description="Pull-out margin: the torque limit never exceeds k_po x the pull-out torque at the present flux reference. [E]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.1" max="1.0" start="0.75"/>
     </ScalarVariable>
-    <ScalarVariable name="omega_base" valueReference="22" description="Base speed P_max/T_max: constant torque below, constant power above, rad/s" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="omega_fade_start" valueReference="23" description="Rotor speed below which the electric brake fades: the braking torque limit falls linearly from T_max here to 0 at omega_fade_end, and within the band a braking torque is applied only where it feeds power back (its torque x speed covers the machine&apos;s losses at that torque, computed from the equivalent circuit with a margin for the DTC&apos;s ripple); the rest of the demand is T_brake_undelivered, for the friction brake. rad/s, magnitude in either direction. [E] 10 km/h through r0 = 0.43 m and the 69/29 gear (real drives fade the electric brake over roughly 10 -&gt; 3 km/h; no published band for this drive was found)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="0.0" max="2000.0" start="15.37"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_fade_end" valueReference="24" description="Rotor speed at which the faded braking torque limit reaches 0, rad/s (below omega_fade_start). [E] 3 km/h as omega_fade_start" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="0.0" max="2000.0" start="4.611"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_base" valueReference="25" description="Base speed P_max/T_max: constant torque below, constant power above, rad/s" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="omega_fw" valueReference="23" description="Field-weakening speed: above it the flux reference falls as 1/omega (k_u x voltage limit at psi_ref), rad/s" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="omega_fw" valueReference="26" description="Field-weakening speed at the rated DC-link voltage Vdc_nom: above it the flux reference falls as 1/omega (k_u x voltage limit at psi_ref), rad/s; it scales with the input Vdc" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="T_pullout" valueReference="24" description="Pull-out (breakdown) torque at the nominal flux psi_ref, n_p (1 - sigma) psi^2 / (2 sigma Ls), N.m" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="T_pullout" valueReference="27" description="Pull-out (breakdown) torque at the nominal flux psi_ref, n_p (1 - sigma) psi^2 / (2 sigma Ls), N.m" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N.m" displayUnit="kN.m"/>
     </ScalarVariable>
-    <ScalarVariable name="eta_g" valueReference="25" description="Traction drive system efficiency eta_g of Eq. (12). [P] Table 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="eta_g" valueReference="28" description="Traction drive system efficiency eta_g of Eq. (12). [P] Table 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.01" max="1.0" start="0.95"/>
     </ScalarVariable>
-    <ScalarVariable name="eta_M" valueReference="26" description="Traction motor efficiency eta_M of Eq. (12). [P] Table 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="eta_M" valueReference="29" description="Traction motor efficiency eta_M of Eq. (12). [P] Table 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.01" max="1.0" start="0.94"/>
     </ScalarVariable>
-    <ScalarVariable name="eta_i" valueReference="27" description="Power electronics conversion efficiency eta_i of Eq. (12). [P] Table 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="eta_i" valueReference="30" description="Power electronics conversion efficiency eta_i of Eq. (12). [P] Table 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.01" max="1.0" start="0.96"/>
     </ScalarVariable>
-    <ScalarVariable name="S_aux" valueReference="28" description="Auxiliary inverter capacity S_aux of Eq. (12), VA (4 x 394 kVA). [P] Table 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S_aux" valueReference="31" description="Auxiliary inverter capacity S_aux of Eq. (12), VA (4 x 394 kVA). [P] Table 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="VA" displayUnit="kVA" min="0.0" max="1000000000.0" start="1576000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="cos_phi_aux" valueReference="29" description="Auxiliary inverter power factor of Eq. (12). [P] Table 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="cos_phi_aux" valueReference="32" description="Auxiliary inverter power factor of Eq. (12). [P] Table 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" max="1.0" start="0.87"/>
     </ScalarVariable>
-    <ScalarVariable name="omega_m" valueReference="30" description="Rotor mechanical angular velocity from the mechanics (vehicle FMU), rad/s, positive = forward; ignored with lumped_mechanics" causality="input" variability="continuous">
+    <ScalarVariable name="omega_m" valueReference="33" description="Rotor mechanical angular velocity from the mechanics (vehicle FMU), rad/s, positive = forward; ignored with lumped_mechanics" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm" min="-2000.0" max="2000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="omega_ref" valueReference="31" description="Rotor speed reference of the speed PI, rad/s, positive = forward. Default [P] the paper&apos;s traction reference 153 rad/s (braking: 60 rad/s)" causality="input" variability="continuous">
+    <ScalarVariable name="omega_ref" valueReference="34" description="Rotor speed reference of the speed PI, rad/s, positive = forward. Default [P] the paper&apos;s traction reference 153 rad/s (braking: 60 rad/s)" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm" min="-2000.0" max="2000.0" start="153.0"/>
     </ScalarVariable>
-    <ScalarVariable name="T_ref_in" valueReference="32" description="Torque reference in torque-control mode (control_mode = 1), N.m, positive = motoring; limited to the envelope T_limit (a warning and status bit 2 say so)" causality="input" variability="continuous">
+    <ScalarVariable name="T_ref_in" valueReference="35" description="Torque reference in torque-control mode (control_mode = 1), N.m, positive = motoring; limited to the envelope T_limit (a warning and status bit 2 say so)" causality="input" variability="continuous">
       <Real unit="N.m" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="T_load" valueReference="33" description="Load torque T_m of Eq. (7) on the rotor, N.m, positive = braking the forward motion; lumped_mechanics only" causality="input" variability="continuous">
+    <ScalarVariable name="T_load" valueReference="36" description="Load torque T_m of Eq. (7) on the rotor, N.m, positive = braking the forward motion; lumped_mechanics only" causality="input" variability="continuous">
       <Real unit="N.m" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e" valueReference="34" description="Electromagnetic (air-gap) torque of the machine, Eq. (6), at the communication point, N.m, positive = motoring (accelerates forward rotation)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="Vdc" valueReference="37" description="DC-link voltage of the two-level inverter, V, checked every step against its range: the vectors, field weakening, envelope and current guard follow it step by step; below Vdc_min the pulses are blocked. Default the rated 3000 V [S] CRH2 converter description (2600-3000 V)" causality="input" variability="continuous">
+      <Real unit="V" displayUnit="kV" min="0.0" max="10000.0" start="3000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_e" valueReference="38" description="Electromagnetic (air-gap) torque of the machine, Eq. (6), at the communication point, N.m, positive = motoring (accelerates forward rotation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e_avg" valueReference="35" description="Electromagnetic torque averaged over the last communication step (impulse-preserving coupling), N.m, positive = motoring" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="T_e_avg" valueReference="39" description="Electromagnetic torque averaged over the last communication step (impulse-preserving coupling), N.m, positive = motoring" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="T_ref" valueReference="36" description="Torque reference of the DTC (speed PI output or T_ref_in, limited to the envelope; 0 while magnetising) at the last sample, N.m" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="T_ref" valueReference="40" description="Torque reference of the DTC (speed PI output or T_ref_in, limited to the envelope; 0 while magnetising) at the last sample, N.m" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="T_limit" valueReference="37" description="Torque limit of the envelope at the present rotor speed (both directions), N.m: min(T_max, P_max/|omega|, k_po x pull-out, current limit); the output &apos;limit&apos; says which" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="T_limit" valueReference="41" description="Torque limit of the envelope at the present rotor speed (both directions), N.m: min(T_max, P_max/|omega|, k_po x pull-out, current limit); the output &apos;limit&apos; says which" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="psi_ref_fw" valueReference="38" description="Stator flux reference in effect: psi_ref, or less above omega_fw (field weakening), Wb" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="psi_ref_fw" valueReference="42" description="Stator flux reference in effect: psi_ref, or less above omega_fw (field weakening), Wb" causality="output" variability="continuous" initial="calculated">
       <Real unit="Wb"/>
     </ScalarVariable>
-    <ScalarVariable name="i_s_peak" valueReference="39" description="Largest stator current over the last step, as the phase amplitude of the space vector sqrt(2/3)|i_s| at the DTC samples and the step end, A (compare with I_max)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="i_s_peak" valueReference="43" description="Largest stator current over the last step, as the phase amplitude of the space vector sqrt(2/3)|i_s| at the DTC samples and the step end, A (compare with I_max)" causality="output" variability="continuous" initial="calculated">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="T_est" valueReference="40" description="DTC torque estimate, Eq. (14), at the last sample, N.m" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="T_est" valueReference="44" description="DTC torque estimate, Eq. (14), at the last sample, N.m" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="psi_s" valueReference="41" description="Stator flux linkage magnitude of the machine, power-invariant alpha-beta, Wb" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="psi_s" valueReference="45" description="Stator flux linkage magnitude of the machine, power-invariant alpha-beta, Wb" causality="output" variability="continuous" initial="calculated">
       <Real unit="Wb"/>
     </ScalarVariable>
-    <ScalarVariable name="psi_s_est" valueReference="42" description="DTC stator flux estimate magnitude, Eq. (13), Wb" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="psi_s_est" valueReference="46" description="DTC stator flux estimate magnitude, Eq. (13), Wb" causality="output" variability="continuous" initial="calculated">
       <Real unit="Wb"/>
     </ScalarVariable>
-    <ScalarVariable name="psi_s_alpha" valueReference="43" description="Stator flux linkage, alpha component (stator frame, alpha = phase a axis), Wb" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="psi_s_alpha" valueReference="47" description="Stator flux linkage, alpha component (stator frame, alpha = phase a axis), Wb" causality="output" variability="continuous" initial="calculated">
       <Real unit="Wb"/>
     </ScalarVariable>
-    <ScalarVariable name="psi_s_beta" valueReference="44" description="Stator flux linkage, beta component, Wb" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="psi_s_beta" valueReference="48" description="Stator flux linkage, beta component, Wb" causality="output" variability="continuous" initial="calculated">
       <Real unit="Wb"/>
     </ScalarVariable>
-    <ScalarVariable name="psi_r" valueReference="45" description="Rotor flux linkage magnitude referred to the stator, Wb" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="psi_r" valueReference="49" description="Rotor flux linkage magnitude referred to the stator, Wb" causality="output" variability="continuous" initial="calculated">
       <Real unit="Wb"/>
     </ScalarVariable>
-    <ScalarVariable name="i_s_a" valueReference="46" description="Stator current of phase a, A, positive into the machine" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="i_s_a" valueReference="50" description="Stator current of phase a, A, positive into the machine" causality="output" variability="continuous" initial="calculated">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="i_s_b" valueReference="47" description="Stator current of phase b, A, positive into the machine" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="i_s_b" valueReference="51" description="Stator current of phase b, A, positive into the machine" causality="output" variability="continuous" initial="calculated">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="i_s_c" valueReference="48" description="Stator current of phase c, A, positive into the machine" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="i_s_c" valueReference="52" description="Stator current of phase c, A, positive into the machine" causality="output" variability="continuous" initial="calculated">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="i_r_a" valueReference="49" description="Rotor current of phase a, referred to the stator and expressed in stator coordinates, A" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="i_r_a" valueReference="53" description="Rotor current of phase a, referred to the stator and expressed in stator coordinates, A" causality="output" variability="continuous" initial="calculated">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="i_r_b" valueReference="50" description="Rotor current of phase b, referred to the stator and expressed in stator coordinates, A" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="i_r_b" valueReference="54" description="Rotor current of phase b, referred to the stator and expressed in stator coordinates, A" causality="output" variability="continuous" initial="calculated">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="i_r_c" valueReference="51" description="Rotor current of phase c, referred to the stator and expressed in stator coordinates, A" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="i_r_c" valueReference="55" description="Rotor current of phase c, referred to the stator and expressed in stator coordinates, A" causality="output" variability="continuous" initial="calculated">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="u_s_a" valueReference="52" description="Stator phase-to-neutral voltage of phase a from the inverter state at the communication point, V" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="u_s_a" valueReference="56" description="Stator phase-to-neutral voltage of phase a from the inverter state at the communication point, V" causality="output" variability="continuous" initial="calculated">
       <Real unit="V"/>
     </ScalarVariable>
-    <ScalarVariable name="u_s_b" valueReference="53" description="Stator phase-to-neutral voltage of phase b, V" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="u_s_b" valueReference="57" description="Stator phase-to-neutral voltage of phase b, V" causality="output" variability="continuous" initial="calculated">
       <Real unit="V"/>
     </ScalarVariable>
-    <ScalarVariable name="u_s_c" valueReference="54" description="Stator phase-to-neutral voltage of phase c, V" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="u_s_c" valueReference="58" description="Stator phase-to-neutral voltage of phase c, V" causality="output" variability="continuous" initial="calculated">
       <Real unit="V"/>
     </ScalarVariable>
-    <ScalarVariable name="omega_rotor" valueReference="55" description="Rotor speed the motor ran at: omega_m, or the integrated speed with lumped_mechanics, rad/s" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="omega_rotor" valueReference="59" description="Rotor speed the motor ran at: omega_m, or the integrated speed with lumped_mechanics, rad/s" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="f_s" valueReference="56" description="Stator (flux) frequency averaged over the last communication step, Hz, positive = forward rotating field" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_s" valueReference="60" description="Stator (flux) frequency averaged over the last communication step, Hz, positive = forward rotating field" causality="output" variability="continuous" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f_slip" valueReference="57" description="Slip frequency f_s - n_p*omega_rotor/(2 pi), Hz, positive when motoring" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_slip" valueReference="61" description="Slip frequency f_s - n_p*omega_rotor/(2 pi), Hz, positive when motoring" causality="output" variability="continuous" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="P_mech" valueReference="58" description="Mechanical (air-gap) power T_e*omega averaged over the last step, W, positive = motoring" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P_mech" valueReference="62" description="Mechanical (air-gap) power T_e*omega averaged over the last step, W, positive = motoring" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
-    <ScalarVariable name="P_dc" valueReference="59" description="Electrical power into the machine u.i (= inverter DC-side power for a lossless inverter) averaged over the last step, W, positive = motoring" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P_dc" valueReference="63" description="Electrical power into the machine u.i (= inverter DC-side power for a lossless inverter) averaged over the last step, W, positive = motoring" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
-    <ScalarVariable name="P_loss" valueReference="60" description="Stator and rotor copper losses averaged over the last step, W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P_loss" valueReference="64" description="Stator and rotor copper losses averaged over the last step, W" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
-    <ScalarVariable name="P_grid" valueReference="61" description="Catenary power by Eq. (12) for n_grid_motors motors like this one plus the auxiliary load, W, positive = drawn (P_F), negative = fed back (-P_B)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P_grid" valueReference="65" description="Catenary power for n_grid_motors motors like this one plus the auxiliary load, W, positive = drawn, negative = fed back: Eq. (12) as written (P_F on P_mech when motoring, -P_B when braking) while the motor&apos;s electrical power P_dc has the sign of P_mech; while the drive brakes but draws (P_mech &lt; 0 &lt; P_dc, at low speed) n P_dc/(eta_g eta_i) + S_aux cos phi_aux, drawn" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
-    <ScalarVariable name="i_rr_a" valueReference="62" description="Rotor current of phase a in rotor coordinates (the current in the rotor&apos;s own phase a, referred to the stator&apos;s turns; at the slip frequency in steady state), A" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="T_brake_undelivered" valueReference="66" description="Braking torque demanded of the drive that it does not deliver, at the last sample, N.m, &gt;= 0: the demand against the rotation (T_ref_in, or the speed PI&apos;s output within +-T_max) less the braking torque reference applied (T_ref), for a friction brake or an importer&apos;s brake blending. Nonzero where the envelope, the brake fade below omega_fade_start, a blocked inverter or the direction rules hold the braking back" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="i_rr_a" valueReference="67" description="Rotor current of phase a in rotor coordinates (the current in the rotor&apos;s own phase a, referred to the stator&apos;s turns; at the slip frequency in steady state), A" causality="output" variability="continuous" initial="calculated">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="i_rr_b" valueReference="63" description="Rotor current of phase b in rotor coordinates, referred to the stator, A" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="i_rr_b" valueReference="68" description="Rotor current of phase b in rotor coordinates, referred to the stator, A" causality="output" variability="continuous" initial="calculated">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="i_rr_c" valueReference="64" description="Rotor current of phase c in rotor coordinates, referred to the stator, A" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="i_rr_c" valueReference="69" description="Rotor current of phase c in rotor coordinates, referred to the stator, A" causality="output" variability="continuous" initial="calculated">
       <Real unit="A"/>
     </ScalarVariable>
     <ScalarVariable name="n_p" valueReference="0" description="Number of pole pairs. [P] 49 Hz stator = 2 x 24.5 Hz pinion rotation" causality="parameter" variability="fixed" initial="exact">
@@ -286,19 +301,24 @@
     <ScalarVariable name="limit" valueReference="7" description="Which bound sets T_limit at the present speed: 1 T_max (constant torque), 2 P_max (constant power), 3 pull-out, 4 stator current" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="status" valueReference="8" description="Drive status over the last step, a sum of flags: 1 magnetising (torque held at 0), 2 torque demand beyond the envelope (limited to T_limit), 4 current guard acted (|i_s| reached I_max), 8 rotor speed beyond omega_max, 16 torque not held (more than 3 bands off for 20 ms), 32 field weakening, 64 stator flux more than 2 bands below its reference for 2 ms (voltage insufficient). 0 = inside the envelope at full flux" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="status" valueReference="8" description="Drive status over the last step, a sum of flags: 1 magnetising (torque held at 0), 2 torque demand beyond the envelope (limited to T_limit), 4 current guard acted (|i_s| reached I_max), 8 rotor speed beyond omega_max, 16 torque not held (more than 3 bands off for 20 ms), 32 field weakening, 64 stator flux more than 2 bands below its reference for 2 ms (voltage insufficient), 128 rotor turning against the commanded direction (sign of omega_ref in speed mode, the reverse input in torque mode), 256 braking demand not delivered in full below omega_fade_start (brake fade: see T_brake_undelivered), 512 torque demand limited by the DC-link voltage (pull-out or current bound at the weakened flux: the reference cannot be served), 1024 pulses blocked (pulse_block, or Vdc below Vdc_min: zero torque), 2048 blocked with the back-EMF above the DC link&apos;s (the blocked inverter&apos;s diodes would conduct: outside the model). 0 = inside the envelope at full flux" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="lumped_mechanics" valueReference="0" description="true: integrate Eq. (7) with J, D and T_load inside the FMU (stand-alone start-up); false: take omega_m from outside (coupled to the vehicle FMU; [P] the paper&apos;s set-up)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="plugging" valueReference="0" description="true: no brake fade, the drive brakes electrically to standstill as demanded (below about 8 km/h it then draws more power than it feeds back, below about 4 km/h the stator field turns against the rotor: plugging) and a braking torque may run through standstill; false: the brake fades below omega_fade_start and never draws power while braking. [E] false, as real drives" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="reverse" valueReference="1" description="Direction selector of torque control (control_mode = 1): false forward, true reverse. A torque against the selected direction is applied only as braking of a rotation in that direction, so a braking command does not run through standstill into reverse motoring; speed control takes the direction from the sign of omega_ref" causality="input" variability="discrete">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pulse_block" valueReference="2" description="true: the inverter&apos;s pulses are blocked (as a train does through a neutral section, the phase break in the catenary): the stator is open, the torque is zero and the rotor flux decays; on release the drive makes a flying restart (magnetising, then the torque). Status bit 1024" causality="input" variability="discrete">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="lumped_mechanics" valueReference="3" description="true: integrate Eq. (7) with J, D and T_load inside the FMU (stand-alone start-up); false: take omega_m from outside (coupled to the vehicle FMU; [P] the paper&apos;s set-up)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="35" dependencies="" dependenciesKind=""/>
-      <Unknown index="36" dependencies="" dependenciesKind=""/>
-      <Unknown index="37" dependencies="" dependenciesKind=""/>
-      <Unknown index="38" dependencies="" dependenciesKind=""/>
       <Unknown index="39" dependencies="" dependenciesKind=""/>
       <Unknown index="40" dependencies="" dependenciesKind=""/>
       <Unknown index="41" dependencies="" dependenciesKind=""/>
@@ -326,26 +346,27 @@
       <Unknown index="63" dependencies="" dependenciesKind=""/>
       <Unknown index="64" dependencies="" dependenciesKind=""/>
       <Unknown index="65" dependencies="" dependenciesKind=""/>
+      <Unknown index="66" dependencies="" dependenciesKind=""/>
+      <Unknown index="67" dependencies="" dependenciesKind=""/>
+      <Unknown index="68" dependencies="" dependenciesKind=""/>
       <Unknown index="69" dependencies="" dependenciesKind=""/>
       <Unknown index="70" dependencies="" dependenciesKind=""/>
-      <Unknown index="71" dependencies="" dependenciesKind=""/>
-      <Unknown index="72" dependencies="" dependenciesKind=""/>
-      <Unknown index="73" dependencies="" dependenciesKind=""/>
       <Unknown index="74" dependencies="" dependenciesKind=""/>
+      <Unknown index="75" dependencies="" dependenciesKind=""/>
+      <Unknown index="76" dependencies="" dependenciesKind=""/>
+      <Unknown index="77" dependencies="" dependenciesKind=""/>
+      <Unknown index="78" dependencies="" dependenciesKind=""/>
+      <Unknown index="79" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="23" dependencies="16 18" dependenciesKind="dependent dependent"/>
-      <Unknown index="24" dependencies="9 10 21 66" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="25" dependencies="3 4 5 10 66" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="35" dependencies="" dependenciesKind=""/>
-      <Unknown index="36" dependencies="" dependenciesKind=""/>
-      <Unknown index="37" dependencies="" dependenciesKind=""/>
-      <Unknown index="38" dependencies="3 4 5 9 16 21 22 31 66 75" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="39" dependencies="9 10 21 31 66 75" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="26" dependencies="17 19" dependenciesKind="dependent dependent"/>
+      <Unknown index="27" dependencies="9 11 22 71" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="28" dependencies="3 4 5 11 71" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="39" dependencies="" dependenciesKind=""/>
       <Unknown index="40" dependencies="" dependenciesKind=""/>
       <Unknown index="41" dependencies="" dependenciesKind=""/>
-      <Unknown index="42" dependencies="" dependenciesKind=""/>
-      <Unknown index="43" dependencies="" dependenciesKind=""/>
+      <Unknown index="42" dependencies="17 19 34 38 71 83" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="43" dependencies="11 22 34 38 71 83" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="44" dependencies="" dependenciesKind=""/>
       <Unknown index="45" dependencies="" dependenciesKind=""/>
       <Unknown index="46" dependencies="" dependenciesKind=""/>
@@ -358,22 +379,27 @@
       <Unknown index="53" dependencies="" dependenciesKind=""/>
       <Unknown index="54" dependencies="" dependenciesKind=""/>
       <Unknown index="55" dependencies="" dependenciesKind=""/>
-      <Unknown index="56" dependencies="8 31 75" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="57" dependencies="8 31 66 75" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="56" dependencies="" dependenciesKind=""/>
+      <Unknown index="57" dependencies="" dependenciesKind=""/>
       <Unknown index="58" dependencies="" dependenciesKind=""/>
-      <Unknown index="59" dependencies="8 31" dependenciesKind="dependent dependent"/>
-      <Unknown index="60" dependencies="" dependenciesKind=""/>
-      <Unknown index="61" dependencies="" dependenciesKind=""/>
-      <Unknown index="62" dependencies="29 30" dependenciesKind="dependent dependent"/>
-      <Unknown index="63" dependencies="" dependenciesKind=""/>
+      <Unknown index="59" dependencies="" dependenciesKind=""/>
+      <Unknown index="60" dependencies="8 34 83" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="61" dependencies="8 34 71 83" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="62" dependencies="" dependenciesKind=""/>
+      <Unknown index="63" dependencies="8 34" dependenciesKind="dependent dependent"/>
       <Unknown index="64" dependencies="" dependenciesKind=""/>
       <Unknown index="65" dependencies="" dependenciesKind=""/>
+      <Unknown index="66" dependencies="32 33" dependenciesKind="dependent dependent"/>
+      <Unknown index="67" dependencies="" dependenciesKind=""/>
+      <Unknown index="68" dependencies="" dependenciesKind=""/>
       <Unknown index="69" dependencies="" dependenciesKind=""/>
       <Unknown index="70" dependencies="" dependenciesKind=""/>
-      <Unknown index="71" dependencies="" dependenciesKind=""/>
-      <Unknown index="72" dependencies="" dependenciesKind=""/>
-      <Unknown index="73" dependencies="31 66 75" dependenciesKind="dependent dependent dependent"/>
       <Unknown index="74" dependencies="" dependenciesKind=""/>
+      <Unknown index="75" dependencies="" dependenciesKind=""/>
+      <Unknown index="76" dependencies="" dependenciesKind=""/>
+      <Unknown index="77" dependencies="" dependenciesKind=""/>
+      <Unknown index="78" dependencies="34 38 71 83" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="79" dependencies="" dependenciesKind=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -175,6 +175,15 @@ impl Variable {
         Self::fixed(name, Kind::Boolean, Start::Boolean(start), description)
     }
 
+    /// A discrete boolean input with its start value.
+    pub const fn boolean_input(name: &'static str, start: bool, description: &'static str) -> Self {
+        let mut v = Self::base(name, Kind::Boolean, description);
+        v.causality = Causality::Input;
+        v.variability = Variability::Discrete;
+        v.start = Start::Boolean(start);
+        v
+    }
+
     /// Declares the display unit (e.g. `rpm` for `rad/s`).
     pub const fn display(mut self, display_unit: &'static str) -> Self {
         self.display_unit = Some(display_unit);

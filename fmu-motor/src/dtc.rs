@@ -22,7 +22,7 @@
 //! Until the rotor flux has built up (start from rest, or a flying start at any speed), the
 //! torque is held at zero and the flux is steered by `Dtc::magnetise`.
 
-use crate::envelope::{Envelope, Point, STEADY_CURRENT_SHARE};
+use crate::envelope::{Bound, Envelope, Point, STEADY_CURRENT_SHARE};
 use crate::frames::magnitude;
 use crate::inverter::ZERO_AFTER;
 use crate::machine::MachineParams;
@@ -51,22 +51,153 @@ pub struct DtcParams {
     /// Current magnitude above which the guard predicts the next sample's current: the
     /// limit less what two vector voltages can add in one sample, `2|U|T_s/(σ L_s)`, A.
     pub guard_zone: f64,
+    /// The electric brake at low speed and the direction rules.
+    pub fade: Fade,
+}
+
+/// The electric brake's fade below `start` and the machine's losses it is weighed against.
+///
+/// A braking torque `T` at rotor speed `ω` feeds `T ω − P_loss(T)` back. The steady-state
+/// copper losses of the equivalent circuit at the nominal flux are close to
+/// `P_loss(T) ≈ P₀ + k T²` (`P₀` the no-load stator loss `R_s (ψ/L_s)²`, `k` through the loss
+/// at `T_max`); with the DTC's ripple on top (the factor [`LOSS_MARGIN`]) a braking torque
+/// is applied within the fade band only where `T ω ≥ m (P₀ + k T²)`, i.e. between the roots
+/// `T_lo, T_hi = (ω ∓ √(ω² − 4 m² k P₀))/(2 m k)`, and below `ω = 2 m √(k P₀)` not at all.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Fade {
+    /// Rotor speed below which the braking limit falls linearly, rad/s.
+    pub start: f64,
+    /// Rotor speed at which it reaches zero, rad/s.
+    pub end: f64,
+    /// No fade: brake electrically to standstill, through it if demanded.
+    pub plugging: bool,
+    /// `P₀`, W.
+    pub loss_0: f64,
+    /// `k`, W/(N·m)².
+    pub loss_k: f64,
+}
+
+/// Ripple losses of the hysteresis controller over the steady-state ones, as a factor.
+pub const LOSS_MARGIN: f64 = 1.3;
+
+/// Rotor speed below which the rotor counts as standing, rad/s: a zero speed reference
+/// holds zero torque there, and no braking torque is applied.
+pub const STANDSTILL: f64 = 0.05;
+
+impl Fade {
+    /// The fade between `start` and `end`, weighed against the steady-state losses of
+    /// `machine` at the envelope's nominal flux.
+    pub fn new(
+        start: f64,
+        end: f64,
+        plugging: bool,
+        env: &Envelope,
+        machine: &MachineParams,
+    ) -> Fade {
+        let psi = env.psi_nom;
+        let loss_0 = machine.rs * (psi / machine.ls).powi(2);
+        let t = env.torque_max;
+        // Steady state at the torque T_max: slip x from T = g ψ² x/(1+x²) (the low-slip
+        // root; at most pull-out), then |i_s|² and the rotor's copper loss T ω_sl/n_p
+        // with ω_sl = x R_r/(σ L_r).
+        let a = (t / (env.torque_gain * psi * psi)).min(0.5);
+        let x = (1.0 - (1.0 - 4.0 * a * a).sqrt()) / (2.0 * a);
+        let i2 = (psi / env.sigma_ls).powi(2) * (env.sigma.powi(2) + x * x) / (1.0 + x * x);
+        let rotor = t * x * machine.rr / (env.sigma * machine.lr * machine.pole_pairs);
+        let loss_t = machine.rs * i2 + rotor;
+        Fade {
+            start,
+            end,
+            plugging,
+            loss_0,
+            loss_k: ((loss_t - loss_0) / (t * t)).max(f64::MIN_POSITIVE),
+        }
+    }
+
+    /// The braking torque the drive applies at `|ω| = w` for a braking demand `demand` ≥ 0
+    /// within the envelope's `limit`: the linear fade, then only where it feeds power back.
+    pub fn braking(&self, w: f64, demand: f64, limit: f64, torque_max: f64) -> f64 {
+        if self.plugging || w >= self.start {
+            return demand.min(limit);
+        }
+        let ramp = ((w - self.end) / (self.start - self.end)).clamp(0.0, 1.0);
+        let m = LOSS_MARGIN;
+        let disc = w * w - 4.0 * m * m * self.loss_k * self.loss_0;
+        if disc < 0.0 || w < STANDSTILL {
+            return 0.0;
+        }
+        let (lo, hi) = (
+            (w - disc.sqrt()) / (2.0 * m * self.loss_k),
+            (w + disc.sqrt()) / (2.0 * m * self.loss_k),
+        );
+        let t = demand.min(limit).min(torque_max * ramp).min(hi);
+        if t < lo { 0.0 } else { t }
+    }
+}
+
+/// A demand made a torque reference.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Applied {
+    /// The torque reference, N·m.
+    torque: f64,
+    /// The braking demand (against the sense of travel, within ±T_max), N·m, ≥ 0.
+    asked: f64,
+    /// The sense of travel: the rotation's sign, or at standstill the commanded direction.
+    travel: f64,
+}
+
+impl Applied {
+    /// The braking part of `demand` against the sense of travel, before it is applied.
+    fn asked(demand: f64, omega_m: f64, direction: f64, torque_max: f64) -> Applied {
+        // The sense of travel: the rotation, or at standstill the commanded direction.
+        let travel = if omega_m.abs() >= STANDSTILL {
+            omega_m.signum()
+        } else {
+            direction
+        };
+        let asked = if demand * travel < 0.0 {
+            demand.abs().min(torque_max)
+        } else {
+            0.0
+        };
+        Applied {
+            torque: 0.0,
+            asked,
+            travel,
+        }
+    }
+
+    /// The braking part of the torque reference `torque`, N·m, ≥ 0.
+    fn given(&self, torque: f64) -> f64 {
+        if torque * self.travel < 0.0 {
+            torque.abs()
+        } else {
+            0.0
+        }
+    }
 }
 
 /// Events of one sample, ORed over a communication step into the `status` output.
 pub mod event {
     /// Magnetising: torque held at zero while the flux builds (start or flying start).
-    pub const MAGNETISING: u8 = 1;
+    pub const MAGNETISING: u16 = 1;
     /// The torque demand exceeded the envelope and was limited.
-    pub const LIMITED: u8 = 2;
+    pub const LIMITED: u16 = 2;
     /// The stator current reached its limit and the current guard chose the vector.
-    pub const CURRENT_GUARD: u8 = 4;
+    pub const CURRENT_GUARD: u16 = 4;
     /// The torque estimate stayed more than three bands off its reference for 20 ms.
-    pub const NOT_HELD: u8 = 16;
+    pub const NOT_HELD: u16 = 16;
     /// Field weakening: the flux reference is below its nominal value.
-    pub const FIELD_WEAKENING: u8 = 32;
+    pub const FIELD_WEAKENING: u16 = 32;
     /// The flux estimate stayed more than two bands below its reference for 2 ms.
-    pub const FLUX_LOW: u8 = 64;
+    pub const FLUX_LOW: u16 = 64;
+    /// The rotor turns against the commanded direction.
+    pub const DIRECTION: u16 = 128;
+    /// A braking demand was not applied in full below the fade speed (or at standstill).
+    pub const BRAKE_FADE: u16 = 256;
+    /// The torque demand exceeded an envelope set by the DC-link voltage (pull-out or
+    /// current at the weakened flux).
+    pub const VOLTAGE: u16 = 512;
 }
 
 /// Time with the torque far off before [`event::NOT_HELD`]: 20 ms.
@@ -169,7 +300,9 @@ pub struct Dtc {
     /// Consecutive samples with the flux far below its reference.
     pub low_samples: u64,
     /// [`event`] flags since the model last cleared them.
-    pub events: u8,
+    pub events: u16,
+    /// The braking demand not applied at the last sample, N·m.
+    pub undelivered: f64,
 }
 
 impl Default for Dtc {
@@ -191,6 +324,7 @@ impl Default for Dtc {
             off_samples: 0,
             low_samples: 0,
             events: 0,
+            undelivered: 0.0,
         }
     }
 }
@@ -198,10 +332,23 @@ impl Default for Dtc {
 /// What the torque reference comes from.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Reference {
-    /// Speed PI on `omega_ref − omega_m` (rad/s).
+    /// Speed PI on `omega_ref − omega_m` (rad/s); the reference's sign is the direction.
     Speed { omega_ref: f64, omega_m: f64 },
-    /// Torque reference given directly (N·m), limited to the envelope.
-    Torque(f64),
+    /// Torque reference given directly (N·m), limited to the envelope, with the direction
+    /// selector's +1 (forward) or −1 (reverse).
+    Torque { torque: f64, direction: f64 },
+}
+
+impl Reference {
+    /// The commanded direction: +1, −1, or 0 (a zero speed reference).
+    pub fn direction(&self) -> f64 {
+        match *self {
+            Reference::Torque { direction, .. } => direction,
+            Reference::Speed { omega_ref, .. } if omega_ref > 0.0 => 1.0,
+            Reference::Speed { omega_ref, .. } if omega_ref < 0.0 => -1.0,
+            Reference::Speed { .. } => 0.0,
+        }
+    }
 }
 
 /// The vector among U0 … U7 that minimises `cost` of its voltage (a zero vector: the one
@@ -240,22 +387,37 @@ impl Dtc {
         self.samples += 1;
         self.i_prev = i_s;
         self.torque_est = p.pole_pairs * (self.psi_est.re * i_s.im - self.psi_est.im * i_s.re);
+        let direction = reference.direction();
+        let (lo, hi) = self.window(p, env, omega_m, direction);
         // Speed mode: the PI's unsaturated demand.
         let demand = match reference {
-            Reference::Torque(t) => t,
+            Reference::Torque { torque, .. } => torque,
             // While magnetising the torque is held: the integral waits.
             Reference::Speed { omega_ref, omega_m } if self.magnetised => {
-                self.speed_pi(p, omega_ref - omega_m, env.torque)
+                self.speed_pi(p, omega_ref - omega_m, lo, hi)
             }
             Reference::Speed { .. } => 0.0,
         };
         if demand.abs() > env.torque {
             self.events |= event::LIMITED;
+            if matches!(env.bound, Bound::PullOut | Bound::Current) {
+                self.events |= event::VOLTAGE;
+            }
+        }
+        if direction * omega_m < 0.0 {
+            self.events |= event::DIRECTION;
         }
         if env.psi < p.envelope.psi_nom {
             self.events |= event::FIELD_WEAKENING;
         }
         let mag = magnitude(self.psi_est);
+        let applied = self.apply(p, env, demand, omega_m, direction, (lo, hi));
+        let torque_ref = if self.magnetised { applied.torque } else { 0.0 };
+        let given = applied.given(torque_ref);
+        self.undelivered = (applied.asked - given).max(0.0);
+        if self.magnetised && given < applied.asked.min(env.torque) {
+            self.events |= event::BRAKE_FADE;
+        }
         if !self.magnetised {
             self.torque_ref = 0.0;
             self.torque_state = 0;
@@ -264,7 +426,7 @@ impl Dtc {
             self.sector = sector(self.psi_est);
             return self.vector;
         }
-        self.torque_ref = demand.clamp(-env.torque, env.torque);
+        self.torque_ref = torque_ref;
         let error = self.torque_ref - self.torque_est;
         if error.abs() < 2.0 * p.torque_band {
             self.bias = (self.bias + p.bias_rate * error).clamp(-p.torque_band, p.torque_band);
@@ -306,6 +468,27 @@ impl Dtc {
             self.theta = self.psi_est.arg().rem_euclid(std::f64::consts::TAU);
         }
         self.vector
+    }
+
+    /// A sample with the pulses blocked (or the first after them): the stator is open, so
+    /// the flux estimate takes the flux that the drive's terminal-voltage measurement gives
+    /// (the machine's own, integrated from the open-circuit voltage), the torque reference is
+    /// zero and, the flux being lost, the next sample with pulses starts a flying restart
+    /// (magnetising from that flux). The speed PI's integral is held meanwhile.
+    pub fn open(&mut self, psi_s: C, asked: f64) {
+        self.psi_est = psi_s;
+        self.i_prev = C::new(0.0, 0.0);
+        // The next sample does not integrate: its estimate is this one.
+        self.samples = 0;
+        self.magnetised = false;
+        self.theta = psi_s.arg().rem_euclid(std::f64::consts::TAU);
+        self.torque_ref = 0.0;
+        self.torque_state = 0;
+        self.vector = 0;
+        self.sector = sector(psi_s);
+        self.off_samples = 0;
+        self.low_samples = 0;
+        self.undelivered = asked;
     }
 
     /// Current guard, near the limit only (where one sample can reach it): when the
@@ -376,15 +559,73 @@ impl Dtc {
         vector
     }
 
-    /// Speed PI: the unsaturated demand `K_p e + I` (the caller limits it to ±limit), the
-    /// integral frozen while the demand exceeds the limit in the direction of the error
-    /// (conditional-integration anti-windup) and kept within ±limit.
-    fn speed_pi(&mut self, p: &DtcParams, e: f64, limit: f64) -> f64 {
+    /// Speed PI: the unsaturated demand `K_p e + I` (the caller limits it to [lo, hi]), the
+    /// integral frozen while the demand exceeds a limit in the direction of the error
+    /// (conditional-integration anti-windup) and kept within [lo, hi].
+    fn speed_pi(&mut self, p: &DtcParams, e: f64, lo: f64, hi: f64) -> f64 {
         let unsat = p.kp * e + self.integral;
-        let winding_up = (unsat > limit && e > 0.0) || (unsat < -limit && e < 0.0);
+        let winding_up = (unsat > hi && e > 0.0) || (unsat < lo && e < 0.0);
         if !winding_up {
-            self.integral = (self.integral + p.ki * p.ts * e).clamp(-limit, limit);
+            self.integral = (self.integral + p.ki * p.ts * e).clamp(lo, hi);
         }
         unsat
+    }
+
+    /// The torque window `[lo, hi]` at rotor speed `omega_m` for the commanded `direction`:
+    /// the envelope's ±limit in the commanded direction (a rollback against it is held with
+    /// the whole envelope), against it only braking of a rotation in that direction, within
+    /// the fade ([`Fade::braking`] at full demand), so that a braking command never runs
+    /// through standstill into reverse; with no direction (a zero speed reference) only
+    /// braking, and neither at standstill. `plugging` lifts these rules as it lifts the fade.
+    fn window(&self, p: &DtcParams, env: &Point, omega_m: f64, direction: f64) -> (f64, f64) {
+        let f = &p.fade;
+        let limit = env.torque;
+        let w = omega_m.abs();
+        let brake = f.braking(w, limit, limit, p.envelope.torque_max);
+        // The torque of each sign: in the commanded direction (motoring, or holding a
+        // rollback against it), braking a rotation, or neither.
+        let side = |sign: f64| -> f64 {
+            if f.plugging || sign == direction {
+                limit
+            } else if sign * omega_m < 0.0 && w >= STANDSTILL {
+                brake
+            } else {
+                0.0
+            }
+        };
+        (-side(-1.0), side(1.0))
+    }
+
+    /// The torque reference from `demand` within the `window`, the braking part of it
+    /// faded, and the braking demand that is not applied.
+    fn apply(
+        &self,
+        p: &DtcParams,
+        env: &Point,
+        demand: f64,
+        omega_m: f64,
+        direction: f64,
+        (lo, hi): (f64, f64),
+    ) -> Applied {
+        let torque_max = p.envelope.torque_max;
+        let mut a = Applied::asked(demand, omega_m, direction, torque_max);
+        a.torque = demand.clamp(lo, hi);
+        // Braking, unless it is the commanded direction's torque holding a rollback.
+        if a.torque * a.travel < 0.0 && a.torque * direction <= 0.0 {
+            let w = omega_m.abs();
+            a.torque = -a.travel * p.fade.braking(w, a.torque.abs(), env.torque, torque_max);
+        }
+        a
+    }
+
+    /// The braking demand (N·m, ≥ 0) of `reference` with the pulses blocked: the torque
+    /// command, or what the speed PI would ask with its integral held.
+    pub fn blocked_demand(&self, p: &DtcParams, reference: Reference, omega_m: f64) -> f64 {
+        let direction = reference.direction();
+        let demand = match reference {
+            Reference::Torque { torque, .. } => torque,
+            Reference::Speed { omega_ref, omega_m } => p.kp * (omega_ref - omega_m) + self.integral,
+        };
+        Applied::asked(demand, omega_m, direction, p.envelope.torque_max).asked
     }
 }

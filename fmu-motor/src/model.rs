@@ -7,7 +7,7 @@
 //! controller there, and finally advances to `t + h`; so any `h`, multiple of `T_s` or not,
 //! is handled exactly and the remainder carries into the next step.
 
-use crate::dtc::{Dtc, DtcParams, Reference, event};
+use crate::dtc::{Dtc, DtcParams, Fade, Reference, STANDSTILL, event};
 use crate::envelope::{CIRCULAR_VOLTAGE, Envelope, Point, STEADY_CURRENT_SHARE};
 use crate::frames::{inverse_clarke, magnitude};
 use crate::grid::Grid;
@@ -35,6 +35,30 @@ struct Config {
     /// The envelope at the speed `env_omega`.
     env: Point,
     env_omega: f64,
+    /// The DC-link voltage the vectors, the envelope's voltage and the guard are for, V.
+    vdc: f64,
+    vdc_min: f64,
+    k_u: f64,
+    /// Field-weakening speed at the rated DC-link voltage, rad/s.
+    omega_fw_nom: f64,
+}
+
+/// What the DC-link voltage sets: the inverter's vectors, the voltage a circular flux path
+/// gets (times `k_u`) and the current guard's zone.
+fn voltage_dependent(
+    vdc: f64,
+    k_u: f64,
+    current_max: f64,
+    ts: f64,
+    sigma_ls: f64,
+) -> ([C; 8], f64, f64) {
+    let vectors = vectors(vdc);
+    let u = magnitude(vectors[1]);
+    (
+        vectors,
+        k_u * CIRCULAR_VOLTAGE * u,
+        current_max - 2.0 * u * ts / sigma_ls,
+    )
 }
 
 /// The dynamic state: everything needed to continue bit-identically.
@@ -54,7 +78,9 @@ struct State {
     next_sample: u64,
     dtc: Dtc,
     /// `status` of the last step (a warning is logged when a flag rises).
-    status: u8,
+    status: u16,
+    /// The pulses are blocked over the present sample interval: the stator is open.
+    open: bool,
     /// Largest `|i_s|²` at the samples of the present step (reset at each step).
     peak: f64,
 }
@@ -64,10 +90,16 @@ struct State {
 const MAX_SPEED: f64 = 1e4;
 
 /// Status flags set by the model itself (the others are [`event`] flags of the DTC).
-const OVERSPEED: u8 = 8;
+const OVERSPEED: u16 = 8;
+/// The pulses were blocked (pulse_block, or Vdc below Vdc_min).
+const BLOCKED: u16 = 1024;
+/// Blocked with the back-EMF above what the DC link clamps: the diodes would conduct.
+const DIODES: u16 = 2048;
+/// Every flag `status` may hold.
+const ALL_FLAGS: i32 = 4095;
 
 /// What a rising status flag means, for the warning.
-const WARNINGS: [(u8, &str); 5] = [
+const WARNINGS: [(u16, &str); 10] = [
     (
         event::LIMITED,
         "torque reference beyond the envelope, limited to T_limit",
@@ -88,7 +120,38 @@ const WARNINGS: [(u8, &str); 5] = [
         event::FLUX_LOW,
         "stator flux below its reference: the inverter's voltage does not suffice",
     ),
+    (
+        event::DIRECTION,
+        "rotor turning against the commanded direction (rolling back, or driven through standstill)",
+    ),
+    (
+        event::BRAKE_FADE,
+        "electric brake faded at low speed: part of the braking demand is not delivered (T_brake_undelivered), for the friction brake",
+    ),
+    (
+        event::VOLTAGE,
+        "the DC-link voltage cannot serve the torque demand: limited by pull-out or current at the weakened flux",
+    ),
+    (
+        BLOCKED,
+        "pulses blocked (pulse_block, or Vdc below Vdc_min): zero torque, the stator open",
+    ),
+    (
+        DIODES,
+        "pulses blocked with the back-EMF above the DC-link voltage: the inverter's diodes would conduct, which the model does not (outside its validity)",
+    ),
 ];
+
+/// The inputs a sample acts on.
+#[derive(Debug, Clone, Copy)]
+struct Command {
+    omega_ref: f64,
+    torque_in: f64,
+    /// The direction selector of torque control.
+    reverse: bool,
+    /// The pulses are blocked: pulse_block, or the DC link below Vdc_min.
+    blocked: bool,
+}
 
 /// Integrals over one communication step.
 #[derive(Debug, Default, Clone, Copy)]
@@ -163,15 +226,18 @@ impl Config {
             ));
         }
         let vdc = v[R::Vdc];
-        let vectors = vectors(vdc);
         let sigma = machine.sigma();
+        let current_max = v[R::I_max] * 1.5f64.sqrt();
+        let k_u = v[R::k_u];
+        let (vectors, voltage, guard_zone) =
+            voltage_dependent(vdc, k_u, current_max, ts, sigma * machine.ls);
         let envelope = Envelope {
             torque_max: v[R::T_max],
             power_max: v[R::P_max],
             omega_max: v[R::omega_max],
-            current_max: v[R::I_max] * 1.5f64.sqrt(),
+            current_max,
             psi_nom: psi_ref,
-            voltage: v[R::k_u] * CIRCULAR_VOLTAGE * magnitude(vectors[1]),
+            voltage,
             pullout_margin: v[R::k_po],
             pole_pairs: machine.pole_pairs,
             sigma_ls: sigma * machine.ls,
@@ -189,6 +255,15 @@ impl Config {
                 ),
             ));
         }
+        let (fade_start, fade_end) = (v[R::omega_fade_start], v[R::omega_fade_end]);
+        if fade_end >= fade_start {
+            return Err(invalid(
+                "omega_fade_end",
+                fade_end,
+                format!("a value below omega_fade_start = {fade_start}"),
+            ));
+        }
+        let fade = Fade::new(fade_start, fade_end, v[B::plugging], &envelope, &machine);
         let tau_bias = v[R::tau_bias];
         let dtc = DtcParams {
             psi_band,
@@ -202,9 +277,11 @@ impl Config {
             machine,
             vectors,
             bias_rate: if tau_bias > 0.0 { ts / tau_bias } else { 0.0 },
-            guard_zone: envelope.current_max
-                - 2.0 * magnitude(vectors[1]) * ts / (sigma * machine.ls),
+            guard_zone,
+            fade,
         };
+        let (_, voltage_nom, _) =
+            voltage_dependent(v[R::Vdc_nom], k_u, current_max, ts, sigma * machine.ls);
         let n_grid = v[I::n_grid_motors];
         let grid = Grid {
             eta_g: v[R::eta_g],
@@ -228,7 +305,25 @@ impl Config {
             cached_omega: omega,
             env: envelope.at(omega),
             env_omega: omega,
+            vdc,
+            vdc_min: v[R::Vdc_min],
+            k_u,
+            omega_fw_nom: voltage_nom / (machine.pole_pairs * psi_ref),
         })
+    }
+
+    /// Makes the vectors, the envelope and the current guard those of the DC-link voltage
+    /// `vdc` (nothing to do while it stays the same).
+    fn set_vdc(&mut self, vdc: f64) {
+        if vdc.to_bits() == self.vdc.to_bits() {
+            return;
+        }
+        let e = &mut self.dtc.envelope;
+        (self.dtc.vectors, e.voltage, self.dtc.guard_zone) =
+            voltage_dependent(vdc, self.k_u, e.current_max, self.dtc.ts, e.sigma_ls);
+        self.vdc = vdc;
+        // The envelope at the present speed is recomputed at the next sample.
+        self.env_omega = f64::NAN;
     }
 
     /// The envelope at `omega`, recomputed only when the speed changed.
@@ -273,6 +368,7 @@ impl State {
             next_sample: 0,
             dtc: Dtc::default(),
             status: 0,
+            open: false,
             peak: 0.0,
         }
     }
@@ -296,7 +392,7 @@ impl State {
                 d.torque_est,
             ]
             .iter()
-            .chain([d.torque_ref, d.theta, d.bias, self.theta_r].iter())
+            .chain([d.torque_ref, d.theta, d.bias, self.theta_r, d.undelivered].iter())
             .all(|x| x.is_finite());
         if !finite {
             return Err("a non-finite value in the motor's state".into());
@@ -327,6 +423,7 @@ impl State {
         }
         let limit = cfg.dtc.envelope.torque_max;
         if d.integral.abs() > limit
+            || !(0.0..=limit).contains(&d.undelivered)
             || d.bias.abs() > cfg.dtc.torque_band
             || !(0.0..=std::f64::consts::TAU).contains(&d.theta)
             || !(0.0..=std::f64::consts::TAU).contains(&self.theta_r)
@@ -341,6 +438,10 @@ impl State {
     #[inline]
     fn advance(&mut self, cfg: &mut Config, tau: f64, load: f64, acc: &mut Step) {
         if tau <= 1e-9 * cfg.dtc.ts {
+            return;
+        }
+        if self.open {
+            self.advance_open(cfg, tau, load, acc);
             return;
         }
         let u = cfg.dtc.vectors[self.dtc.vector as usize];
@@ -367,25 +468,95 @@ impl State {
         acc.torque_impulse += tau * torque_mean;
         acc.e_mech += tau * torque_mean * self.omega;
         (self.psi_s, self.psi_r, self.i_s, self.i_r, self.t_e) = (psi_s, psi_r, i_s, i_r, t_e);
-        self.theta_r = (self.theta_r + m.pole_pairs * self.omega * tau).rem_euclid(TAU);
+        self.rotate(cfg, tau, torque_mean, load);
+    }
+
+    /// The rotor's angle and, with lumped mechanics, its speed by Eq. (7) over `tau`.
+    #[inline]
+    fn rotate(&mut self, cfg: &Config, tau: f64, torque_mean: f64, load: f64) {
+        self.theta_r = (self.theta_r + cfg.machine.pole_pairs * self.omega * tau).rem_euclid(TAU);
         if cfg.lumped {
             self.omega += tau * (torque_mean - load - cfg.damping * self.omega) / cfg.inertia;
         }
     }
 
-    fn sample(&mut self, cfg: &mut Config, omega_ref: f64, torque_in: f64) {
+    /// The open-circuit rate `−R_r/L_r + j n_p ω` of the rotor flux with the stator open
+    /// (`i_s = 0`: `dψ_r/dt = −R_r ψ_r/L_r + j n_p ω ψ_r`, `ψ_s = L_m/L_r ψ_r`), 1/s.
+    fn open_rate(&self, m: &crate::machine::MachineParams) -> C {
+        C::new(-m.rr / m.lr, m.pole_pairs * self.omega)
+    }
+
+    /// Advances the machine by `tau` with the pulses blocked. The stator current, carried by
+    /// the free-wheeling diodes into the DC link, is taken to vanish at once (in about
+    /// `σ L_s |i_s| / V_dc`, a fraction of a millisecond): the leakage field's energy goes
+    /// back to the DC link, the rotor flux (which cannot jump) then decays exactly as
+    /// `ψ_r e^{(−R_r/L_r + j n_p ω) τ}`, its field energy into the rotor's resistance.
+    fn advance_open(&mut self, cfg: &Config, tau: f64, load: f64, acc: &mut Step) {
+        let m = cfg.machine;
+        let field = |psi_s: C, i_s: C, psi_r: C, i_r: C| {
+            0.5 * ((psi_s.conj() * i_s).re + (psi_r.conj() * i_r).re)
+        };
+        if self.i_s != C::new(0.0, 0.0) {
+            let before = field(self.psi_s, self.i_s, self.psi_r, self.i_r);
+            self.i_s = C::new(0.0, 0.0);
+            self.i_r = self.psi_r / m.lr;
+            self.psi_s = self.psi_r * (m.lm / m.lr);
+            acc.e_dc -= before - 0.5 * self.psi_r.norm_sqr() / m.lr;
+        }
+        let before = 0.5 * self.psi_r.norm_sqr() / m.lr;
+        self.psi_r *= (self.open_rate(&m) * tau).exp();
+        self.i_r = self.psi_r / m.lr;
+        self.psi_s = self.psi_r * (m.lm / m.lr);
+        acc.e_loss += before - 0.5 * self.psi_r.norm_sqr() / m.lr;
+        // The torque falls to zero with the current.
+        acc.torque_impulse += tau * 0.5 * self.t_e;
+        acc.e_mech += tau * 0.5 * self.t_e * self.omega;
+        let torque_mean = 0.5 * self.t_e;
+        self.t_e = 0.0;
+        self.rotate(cfg, tau, torque_mean, load);
+    }
+
+    /// The stator's terminal voltage with the pulses blocked, `dψ_s/dt`, V.
+    fn open_voltage(&self, cfg: &Config) -> C {
+        self.psi_s * self.open_rate(&cfg.machine)
+    }
+
+    fn sample(&mut self, cfg: &mut Config, c: &Command) {
         let env = cfg.envelope_at(self.omega);
         let reference = if cfg.torque_mode {
-            Reference::Torque(torque_in)
+            Reference::Torque {
+                torque: c.torque_in,
+                direction: if c.reverse { -1.0 } else { 1.0 },
+            }
         } else {
             Reference::Speed {
-                omega_ref,
+                omega_ref: c.omega_ref,
                 omega_m: self.omega,
             }
         };
-        let u = cfg.dtc.vectors[self.dtc.vector as usize];
-        self.dtc
-            .sample(&cfg.dtc, &env, self.i_s, u, self.omega, reference);
+        // A zero speed reference at standstill: the pulses are inhibited, as real drives
+        // do, so the torque is exactly zero (a hysteresis band around zero would hunt).
+        let held = reference.direction() == 0.0 && self.omega.abs() < STANDSTILL;
+        if c.blocked || held {
+            let asked = self.dtc.blocked_demand(&cfg.dtc, reference, self.omega);
+            self.dtc.open(self.psi_s, asked);
+            if c.blocked {
+                self.dtc.events |= BLOCKED;
+            }
+            if std::f64::consts::SQRT_2 * magnitude(self.open_voltage(cfg)) > cfg.vdc {
+                self.dtc.events |= DIODES;
+            }
+            self.open = true;
+        } else {
+            if self.open {
+                // The flux at the end of the open interval, as the drive measures it.
+                self.dtc.open(self.psi_s, 0.0);
+                self.open = false;
+            }
+            let u = cfg.dtc.vectors[self.dtc.vector as usize];
+            self.dtc
+                .sample(&cfg.dtc, &env, self.i_s, u, self.omega, reference);
+        }
         self.peak = self.peak.max(self.i_s.norm_sqr());
     }
 }
@@ -395,7 +566,7 @@ impl TractionMotor {
         let cfg = &self.cfg;
         let st = &self.st;
         v[R::omega_base] = cfg.dtc.envelope.omega_base();
-        v[R::omega_fw] = cfg.dtc.envelope.omega_fw();
+        v[R::omega_fw] = cfg.omega_fw_nom;
         v[R::T_pullout] = cfg.dtc.envelope.pullout(cfg.dtc.envelope.psi_nom);
         let [a, b, c] = inverse_clarke(st.i_s);
         (v[R::i_s_a], v[R::i_s_b], v[R::i_s_c]) = (a, b, c);
@@ -403,8 +574,11 @@ impl TractionMotor {
         (v[R::i_r_a], v[R::i_r_b], v[R::i_r_c]) = (a, b, c);
         let [a, b, c] = inverse_clarke(st.i_r * C::from_polar(1.0, -st.theta_r));
         (v[R::i_rr_a], v[R::i_rr_b], v[R::i_rr_c]) = (a, b, c);
-        let vdc = v[R::Vdc];
-        let [a, b, c] = phase_voltages(vdc, st.dtc.vector);
+        let [a, b, c] = if st.open {
+            inverse_clarke(st.open_voltage(cfg))
+        } else {
+            phase_voltages(cfg.vdc, st.dtc.vector)
+        };
         (v[R::u_s_a], v[R::u_s_b], v[R::u_s_c]) = (a, b, c);
         v[R::T_e] = st.t_e;
         v[R::T_ref] = st.dtc.torque_ref;
@@ -432,7 +606,8 @@ impl TractionMotor {
         v[R::P_mech] = p_mech;
         v[R::P_dc] = p_dc;
         v[R::P_loss] = p_loss;
-        v[R::P_grid] = cfg.grid.catenary_power(p_mech);
+        v[R::P_grid] = cfg.grid.catenary_power(p_mech, p_dc);
+        v[R::T_brake_undelivered] = st.dtc.undelivered;
         v[I::vector] = i32::from(st.dtc.vector);
         v[I::sector] = i32::from(st.dtc.sector);
         v[I::torque_state] = i32::from(st.dtc.torque_state);
@@ -455,7 +630,8 @@ impl TractionMotor {
         }
         let risen = status & !st.status;
         for (flag, what) in WARNINGS {
-            // In speed mode the PI limited to the envelope is ordinary operation.
+            // In speed mode the PI limited to the rating is ordinary operation (a limit set by
+            // the voltage is not: event::VOLTAGE says so in both modes).
             let ordinary = flag == event::LIMITED && !cfg.torque_mode;
             if risen & flag != 0 && !ordinary {
                 let asked = if cfg.torque_mode {
@@ -555,7 +731,14 @@ impl fmi_core::Model for TractionMotor {
         if !cfg.lumped {
             st.omega = v[R::omega_m];
         }
-        let (omega_ref, torque_in, load) = (v[R::omega_ref], v[R::T_ref_in], v[R::T_load]);
+        cfg.set_vdc(v[R::Vdc]);
+        let command = Command {
+            omega_ref: v[R::omega_ref],
+            torque_in: v[R::T_ref_in],
+            reverse: v[B::reverse],
+            blocked: v[B::pulse_block] || cfg.vdc < cfg.vdc_min,
+        };
+        let (torque_in, load) = (command.torque_in, v[R::T_load]);
         let ts = cfg.dtc.ts;
         let t_end = t + h;
         let mut acc = Step::starting_at(st.psi_s);
@@ -569,7 +752,7 @@ impl fmi_core::Model for TractionMotor {
             }
             st.advance(cfg, t_sample - st.t, load, &mut acc);
             st.t = t_sample;
-            st.sample(cfg, omega_ref, torque_in);
+            st.sample(cfg, &command);
             st.next_sample += 1;
             if st.next_sample % ANGLE_CHECKPOINT == 0 {
                 acc.checkpoint(st.psi_s);
@@ -603,6 +786,7 @@ impl fmi_core::Model for TractionMotor {
             d.theta,
             d.bias,
             st.theta_r,
+            d.undelivered,
         ] {
             w.f64(x);
         }
@@ -614,6 +798,7 @@ impl fmi_core::Model for TractionMotor {
         w.i32(i32::from(st.status));
         w.bool(d.flux_up);
         w.bool(d.magnetised);
+        w.bool(st.open);
         w.i32(i32::from(d.torque_state));
         w.i32(i32::from(d.vector));
         w.i32(i32::from(d.sector));
@@ -624,7 +809,7 @@ impl fmi_core::Model for TractionMotor {
         for x in c.iter_mut() {
             *x = C::new(r.f64()?, r.f64()?);
         }
-        let mut f = [0.0; 10];
+        let mut f = [0.0; 11];
         for x in f.iter_mut() {
             *x = r.f64()?;
         }
@@ -636,6 +821,7 @@ impl fmi_core::Model for TractionMotor {
         let status = r.i32()?;
         let flux_up = r.bool()?;
         let magnetised = r.bool()?;
+        let open = r.bool()?;
         let small = |x: i32, lo: i32, hi: i32, what: &str| {
             if (lo..=hi).contains(&x) {
                 Ok(x)
@@ -646,7 +832,7 @@ impl fmi_core::Model for TractionMotor {
         let torque_state = small(r.i32()?, -1, 1, "torque state")? as i8;
         let vector = small(r.i32()?, 0, 7, "inverter vector")? as u8;
         let sector = small(r.i32()?, 1, 6, "sector")? as u8;
-        let status = small(status, 0, 127, "status")? as u8;
+        let status = small(status, 0, ALL_FLAGS, "status")? as u16;
         let mut cfg = Config::from_values(v).map_err(|e| StateError::Malformed(e.to_string()))?;
         let dtc = Dtc {
             psi_est: c[4],
@@ -665,6 +851,7 @@ impl fmi_core::Model for TractionMotor {
             off_samples,
             low_samples,
             events: 0,
+            undelivered: f[10],
         };
         let st = State {
             psi_s: c[0],
@@ -679,6 +866,7 @@ impl fmi_core::Model for TractionMotor {
             next_sample,
             dtc,
             status,
+            open,
             peak: 0.0,
         };
         st.check(&cfg).map_err(StateError::Malformed)?;

@@ -9,7 +9,7 @@ mod common;
 
 use common::{Mean, Motor, circuit_at_slip, default_machine, start_value};
 use fmu_motor::machine::MachineParams;
-use fmu_motor::variables::{I, R};
+use fmu_motor::variables::{B, I, R};
 use std::f64::consts::PI;
 
 /// The rating and limits, read from the declared defaults (or overrides).
@@ -183,8 +183,16 @@ fn run(mut m: Motor, omega: f64, target: f64, settle: f64, window: f64) -> Run {
     r
 }
 
+/// Torque control at fixed speed, the direction selector set to the rotation's (at
+/// standstill to the command's, so that a negative command there motors in reverse).
 fn torque_mode(omega: f64, torque: f64, reals: &[(R, f64)]) -> Motor {
     let mut m = Motor::new(reals, &[(I::control_mode, 1)], &[]);
+    m.inst
+        .set_boolean(
+            B::reverse.vr(),
+            omega < 0.0 || (omega == 0.0 && torque < 0.0),
+        )
+        .unwrap();
     m.set(R::omega_m, omega);
     m.set(R::T_ref_in, torque);
     m
@@ -355,4 +363,48 @@ fn a_low_current_limit_bounds_current_and_torque() {
     let mut m = torque_mode(50.0, e.torque_max, &[(R::I_max, 250.0)]);
     m.run(0.1, |_| {});
     assert_eq!(m.geti(I::limit), 4, "the current bound shows");
+}
+
+#[test]
+fn the_envelope_follows_the_dc_link_voltage_step_by_step() {
+    // 3000 -> 2000 -> 3000 V at 400 rad/s with a full command: each voltage's envelope, as
+    // this test computes it for that voltage, within 2 %, reached within 50 ms of the step.
+    let omega = 400.0;
+    let i_max = start_value(R::I_max);
+    let mut m = torque_mode(omega, 1.2 * start_value(R::T_max), &[]);
+    m.run(0.3, |_| {});
+    for vdc in [3000.0, 2000.0, 3000.0] {
+        let e = Rating {
+            vdc,
+            ..Rating::defaults()
+        };
+        m.set(R::Vdc, vdc);
+        let mut mean = Mean::default();
+        let mut k = 0;
+        m.run(0.25, |m| {
+            k += 1;
+            assert!(
+                m.get(R::i_s_peak) <= i_max,
+                "{vdc} V: {} A",
+                m.get(R::i_s_peak)
+            );
+            if k > 500 {
+                mean.add(m.get(R::T_e_avg));
+            }
+        });
+        assert!((m.get(R::T_limit) - e.torque(omega)).abs() < 1e-6 * e.torque_max);
+        assert!((m.get(R::psi_ref_fw) - e.flux(omega)).abs() < 1e-6 * e.psi_nom);
+        assert!(
+            (mean.get() - e.torque(omega)).abs() <= 0.02 * e.torque(omega),
+            "{vdc} V: mean torque {:.1} N·m, envelope {:.1}",
+            mean.get(),
+            e.torque(omega)
+        );
+    }
+    // The two voltages give different envelopes at this speed (the test can fail).
+    let low = Rating {
+        vdc: 2000.0,
+        ..Rating::defaults()
+    };
+    assert!(low.torque(omega) < 0.9 * Rating::defaults().torque(omega));
 }

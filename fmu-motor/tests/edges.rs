@@ -1,0 +1,445 @@
+//! The drive at the edges of ordinary operation: electric braking through low speed (the
+//! fade, the power it feeds back, the undelivered demand), standstill and direction, the
+//! DC-link voltage as an input, pulse blocking through a neutral section, and the grid power's
+//! sign. Expected values come from the T-equivalent circuit computed here, from the
+//! parameters, or from the drive's own inputs and outputs (an identity that must hold).
+
+mod common;
+
+use common::{Motor, circuit_at_slip, default_machine, start_value};
+use fmu_motor::variables::{B, I, R};
+
+/// Status bits (the `status` output's description).
+const MAGNETISING: i32 = 1;
+const DIRECTION: i32 = 128;
+const BRAKE_FADE: i32 = 256;
+const VOLTAGE: i32 = 512;
+const BLOCKED: i32 = 1024;
+
+fn torque_mode(omega: f64, torque: f64, bools: &[(B, bool)]) -> Motor {
+    let mut m = Motor::new(&[], &[(I::control_mode, 1)], bools);
+    m.set(R::omega_m, omega);
+    m.set(R::T_ref_in, torque);
+    m
+}
+
+/// Runs until the drive is magnetised and `settle` s more.
+fn settle(m: &mut Motor, settle: f64) {
+    let mut left = 1.0;
+    while m.geti(I::status) & MAGNETISING != 0 || m.time() < 0.01 {
+        m.step();
+        left -= m.h;
+        assert!(left > 0.0, "not magnetised within 1 s");
+    }
+    m.run(settle, |_| {});
+}
+
+/// Steady-state copper losses of the circuit at the nominal flux for a torque, W (power
+/// invariant: R_s |i_s|² + R_r |i_r|²), by bisection on the slip.
+fn circuit_losses(torque: f64) -> f64 {
+    let m = default_machine();
+    let psi = start_value(R::psi_ref);
+    let (mut lo, mut hi) = (0.0, m.rr * m.ls / m.det());
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if circuit_at_slip(&m, psi, mid).0 < torque {
+            lo = mid
+        } else {
+            hi = mid
+        }
+    }
+    let (_, i_s, i_r) = circuit_at_slip(&m, psi, 0.5 * (lo + hi));
+    m.rs * i_s * i_s + m.rr * i_r * i_r
+}
+
+/// The lowest rotor speed at which any braking torque up to T_max feeds power back in
+/// steady state: min over T of P_loss(T)/T, rad/s.
+fn break_even_speed() -> f64 {
+    let t_max = start_value(R::T_max);
+    (1..=500)
+        .map(|k| {
+            let t = t_max * k as f64 / 500.0;
+            circuit_losses(t) / t
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+#[test]
+fn braking_through_low_speed_never_draws_power_and_reports_what_it_does_not_deliver() {
+    let t_max = start_value(R::T_max);
+    let fade_start = start_value(R::omega_fade_start);
+    let still = break_even_speed();
+    assert!(
+        still > 5.0 && still < fade_start,
+        "break-even {still} rad/s"
+    );
+    for omega in [
+        1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 12.0, 14.0, 16.0, 20.0, 30.0, 45.0, 60.0,
+    ] {
+        for demand in [-t_max, -0.5 * t_max, -0.2 * t_max] {
+            let mut m = torque_mode(omega, demand, &[]);
+            settle(&mut m, 0.05);
+            let (mut braked, mut worst) = (0usize, f64::NEG_INFINITY);
+            // The stator frequency and the DC-link power over 20 ms (the switching makes
+            // single steps swing both ways).
+            let (mut f_s, mut draw) = (common::Mean::default(), common::Mean::default());
+            m.run(0.1, |m| {
+                let t_ref = m.get(R::T_ref);
+                assert!(t_ref <= 0.0, "{omega} rad/s: T_ref {t_ref} while braking");
+                // The identity: demand (within ±T_max) = delivered + undelivered.
+                let undelivered = m.get(R::T_brake_undelivered);
+                assert!(
+                    (undelivered - (demand.abs().min(t_max) - t_ref.abs())).abs() < 1e-9,
+                    "{omega} rad/s: undelivered {undelivered} for demand {demand}, T_ref {t_ref}"
+                );
+                assert_eq!(
+                    m.geti(I::status) & BRAKE_FADE != 0,
+                    undelivered > 0.0,
+                    "{omega} rad/s: fade bit against undelivered {undelivered}"
+                );
+                if t_ref < 0.0 {
+                    braked += 1;
+                    draw.add(m.get(R::P_dc));
+                    if draw.n == 200 {
+                        worst = worst.max(draw.get());
+                        draw = common::Mean::default();
+                    }
+                }
+                f_s.add(m.get(R::f_s));
+                if f_s.n == 200 {
+                    // No plugging: the stator field turns with the rotor.
+                    assert!(f_s.get() > 0.0, "{omega} rad/s: field at {} Hz", f_s.get());
+                    f_s = common::Mean::default();
+                }
+            });
+            // Where the circuit says no braking torque feeds power back, none is applied;
+            // above the fade band the whole demand is.
+            if omega < still {
+                assert_eq!(
+                    braked, 0,
+                    "{omega} rad/s: braking below the break-even speed"
+                );
+            }
+            if omega >= fade_start {
+                assert!(braked > 0 && m.get(R::T_brake_undelivered) == 0.0);
+            }
+            assert!(
+                worst <= 0.0,
+                "{omega} rad/s, {demand} N·m: the DC link draws {worst:.0} W while braking"
+            );
+        }
+    }
+    // Somewhere inside the band the brake still works: at 1.5 x the break-even speed the
+    // full demand gives a braking torque.
+    let mut m = torque_mode(1.5 * still, -t_max, &[]);
+    settle(&mut m, 0.05);
+    assert!(m.get(R::T_ref) < 0.0, "no braking at {} rad/s", 1.5 * still);
+}
+
+#[test]
+fn plugging_parameter_restores_braking_to_standstill() {
+    // With `plugging` the drive brakes as demanded at 3 rad/s, and the circuit's losses say
+    // it then draws power: P_dc ≈ P_loss(T) − T ω > 0.
+    let t_max = start_value(R::T_max);
+    let omega = 3.0;
+    let mut m = torque_mode(omega, -t_max, &[(B::plugging, true)]);
+    settle(&mut m, 0.1);
+    let mut p = common::Mean::default();
+    m.run(0.1, |m| p.add(m.get(R::P_dc)));
+    let want = circuit_losses(t_max) - t_max * omega;
+    assert!(want > 0.0);
+    assert!(
+        (p.get() - want).abs() < 0.15 * want,
+        "P_dc {:.0} W, circuit {want:.0} W",
+        p.get()
+    );
+}
+
+/// A lumped-mechanics drive (the rotor's inertia and a viscous damping of time constant
+/// 1 s stand for the car and its running resistance) in speed control, from `omega` rad/s towards `omega_ref`.
+fn lumped(omega: f64, omega_ref: f64, bools: &[(B, bool)]) -> Motor {
+    let mut b = vec![(B::lumped_mechanics, true)];
+    b.extend_from_slice(bools);
+    let mut m = Motor::new(
+        &[(R::omega_m_start, omega), (R::J, 20.0), (R::D, 20.0)],
+        &[],
+        &b,
+    );
+    m.set(R::omega_ref, omega_ref);
+    m
+}
+
+#[test]
+fn a_stop_from_20_kmh_in_speed_control_ends_at_rest_without_rolling_back() {
+    // 20 km/h through r0 = 0.43 m and the 69/29 gear.
+    let omega0 = 20.0 / 3.6 / 0.43 * 69.0 / 29.0;
+    for plugging in [false, true] {
+        let mut m = lumped(omega0, 0.0, &[(B::plugging, plugging)]);
+        let mut lowest = f64::INFINITY;
+        let mut draw = common::Mean::default();
+        m.run(12.0, |m| {
+            let w = m.get(R::omega_rotor);
+            lowest = lowest.min(w);
+            assert_eq!(
+                m.geti(I::status) & DIRECTION,
+                0,
+                "a zero reference has no direction"
+            );
+            if m.get(R::T_ref) < 0.0 && !plugging {
+                draw.add(m.get(R::P_dc));
+                if draw.n == 100 {
+                    assert!(
+                        draw.get() <= 0.0,
+                        "draws {:.0} W at {w:.2} rad/s",
+                        draw.get()
+                    );
+                    draw = common::Mean::default();
+                }
+            }
+        });
+        let end = m.get(R::omega_rotor);
+        assert!(
+            lowest >= -1e-3,
+            "plugging {plugging}: rolled back to {lowest} rad/s"
+        );
+        assert!(
+            end.abs() < 0.05,
+            "plugging {plugging}: {end} rad/s after 12 s"
+        );
+        // At rest the zero reference holds zero torque: no hunting around zero.
+        let mut worst = 0.0f64;
+        m.run(1.0, |m| worst = worst.max(m.get(R::T_ref).abs()));
+        assert_eq!(worst, 0.0, "plugging {plugging}: torque {worst} at rest");
+    }
+}
+
+#[test]
+fn the_direction_bit_rises_exactly_when_rotor_and_command_disagree() {
+    let t_max = start_value(R::T_max);
+    // With `plugging`, a braking command runs through standstill into reverse: the bit is
+    // set in exactly the steps that end with the rotor turning backwards.
+    let mut m = Motor::new(
+        &[(R::omega_m_start, 3.0), (R::J, 2.5)],
+        &[(I::control_mode, 1)],
+        &[(B::lumped_mechanics, true), (B::plugging, true)],
+    );
+    m.set(R::T_ref_in, -0.2 * t_max);
+    let (mut before, mut reversed) = (3.0, 0usize);
+    m.run(0.5, |m| {
+        let w = m.get(R::omega_rotor);
+        let bit = m.geti(I::status) & DIRECTION != 0;
+        if w < 0.0 {
+            reversed += 1;
+            assert!(
+                bit,
+                "rotor at {w} rad/s against a forward selector, bit clear"
+            );
+        } else if before > 0.0 {
+            assert!(!bit, "rotor at {w} rad/s forward, bit set");
+        }
+        before = w;
+    });
+    assert!(reversed > 0, "never reversed");
+    // Without it the same command stops at standstill: the bit never rises.
+    let mut m = Motor::new(
+        &[(R::omega_m_start, 3.0), (R::J, 2.5)],
+        &[(I::control_mode, 1)],
+        &[(B::lumped_mechanics, true)],
+    );
+    m.set(R::T_ref_in, -0.2 * t_max);
+    m.run(0.5, |m| {
+        assert!(m.get(R::omega_rotor) >= 0.0);
+        assert_eq!(m.geti(I::status) & DIRECTION, 0);
+    });
+    for (selector, omega, torque, disagree) in [
+        (false, 20.0, 0.3 * t_max, false),
+        (false, -20.0, 0.3 * t_max, true),
+        (true, -20.0, -0.3 * t_max, false),
+        (true, 20.0, -0.3 * t_max, true),
+    ] {
+        let mut m = torque_mode(omega, torque, &[(B::reverse, selector)]);
+        settle(&mut m, 0.02);
+        assert_eq!(
+            m.geti(I::status) & DIRECTION != 0,
+            disagree,
+            "reverse {selector}, {omega} rad/s"
+        );
+        // Against the selector a rollback is braked (the torque in the selected direction
+        // is applied); with it, the motoring command.
+        assert!(
+            m.get(R::T_ref) * torque > 0.0,
+            "reverse {selector}, {omega} rad/s"
+        );
+    }
+    // Speed control: the reference's sign is the command.
+    for (omega, omega_ref, disagree) in [
+        (20.0, 30.0, false),
+        (20.0, -30.0, true),
+        (-20.0, -30.0, false),
+    ] {
+        let mut m = Motor::new(&[], &[], &[]);
+        m.set(R::omega_m, omega);
+        m.set(R::omega_ref, omega_ref);
+        settle(&mut m, 0.02);
+        assert_eq!(
+            m.geti(I::status) & DIRECTION != 0,
+            disagree,
+            "{omega} -> {omega_ref}"
+        );
+    }
+}
+
+#[test]
+fn braking_does_not_run_through_standstill_into_reverse() {
+    // Torque control, forward selector: a braking command brakes, stops and holds.
+    let t_max = start_value(R::T_max);
+    let mut m = Motor::new(
+        &[(R::omega_m_start, 30.0), (R::J, 20.0)],
+        &[(I::control_mode, 1)],
+        &[(B::lumped_mechanics, true)],
+    );
+    m.set(R::T_ref_in, -t_max);
+    let mut lowest = f64::INFINITY;
+    m.run(3.0, |m| lowest = lowest.min(m.get(R::omega_rotor)));
+    assert!(lowest >= 0.0, "reversed to {lowest} rad/s");
+    assert_eq!(m.get(R::T_ref), 0.0);
+    assert_eq!(
+        m.get(R::T_brake_undelivered),
+        t_max,
+        "the whole demand is the friction brake's"
+    );
+    // A negative speed reference reverses: the reference asks for it.
+    let mut m = lumped(10.0, -10.0, &[]);
+    m.run(8.0, |_| {});
+    assert!(
+        m.get(R::omega_rotor) < -5.0,
+        "{} rad/s",
+        m.get(R::omega_rotor)
+    );
+}
+
+#[test]
+fn a_voltage_the_reference_cannot_be_served_at_raises_a_bit_in_both_modes() {
+    // At 500 V and 300 rad/s the flux is weakened far below nominal and pull-out bounds the
+    // torque: the speed PI's demand for 310 rad/s and a 2500 N·m torque command are limited.
+    let cases = [(I::control_mode, 0), (I::control_mode, 1)];
+    for (mode, value) in cases {
+        let mut m = Motor::new(&[], &[(mode, value)], &[]);
+        m.set(R::Vdc, 500.0);
+        m.set(R::omega_m, 300.0);
+        m.set(R::omega_ref, 310.0);
+        m.set(R::T_ref_in, start_value(R::T_max));
+        settle(&mut m, 0.05);
+        assert_ne!(m.geti(I::status) & VOLTAGE, 0, "control_mode {value}");
+        assert_eq!(m.geti(I::limit), 3, "pull-out bounds the torque");
+    }
+    let mut m = Motor::new(&[], &[], &[]);
+    m.set(R::omega_m, 300.0);
+    m.set(R::omega_ref, 310.0);
+    settle(&mut m, 0.05);
+    assert_eq!(
+        m.geti(I::status) & VOLTAGE,
+        0,
+        "at 3000 V the rating bounds, not the voltage"
+    );
+}
+
+#[test]
+fn pulse_blocking_gives_zero_torque_and_a_flying_restart() {
+    // 300 km/h in torque control at the power limit, pulses blocked for 2 s.
+    let omega = 300.0 / 3.6 / 0.43 * 69.0 / 29.0;
+    let i_max = start_value(R::I_max);
+    let t_max = start_value(R::T_max);
+    let mut m = torque_mode(omega, t_max, &[]);
+    settle(&mut m, 0.1);
+    let limit = m.get(R::T_limit);
+    let mut peak = 0.0f64;
+    m.inst.set_boolean(B::pulse_block.vr(), true).unwrap();
+    m.step();
+    m.run(2.0, |m| {
+        assert_ne!(m.geti(I::status) & BLOCKED, 0);
+        assert_eq!(m.get(R::T_e), 0.0);
+        peak = peak.max(m.get(R::i_s_peak));
+    });
+    // The rotor flux decays with the rotor time constant L_r/R_r of the open circuit.
+    let mc = default_machine();
+    let tau_r = mc.lr / mc.rr;
+    let psi_r = m.get(R::psi_r);
+    assert!(
+        psi_r < 4.2 * (-1.9 / tau_r).exp(),
+        "rotor flux {psi_r} Wb after 2 s"
+    );
+    m.inst.set_boolean(B::pulse_block.vr(), false).unwrap();
+    let released = m.time();
+    let mut back = f64::NAN;
+    m.run(0.3, |m| {
+        peak = peak.max(m.get(R::i_s_peak));
+        if back.is_nan() && (m.get(R::T_e_avg) - limit).abs() < 0.02 * t_max {
+            back = m.time() - released;
+        }
+    });
+    assert!(peak <= i_max, "stator current {peak:.1} A beyond I_max");
+    // No slower than a flying start of a fresh drive at the same speed.
+    let mut fresh = torque_mode(omega, t_max, &[]);
+    let mut first = f64::NAN;
+    fresh.run(0.3, |m| {
+        if first.is_nan() && (m.get(R::T_e_avg) - limit).abs() < 0.02 * t_max {
+            first = m.time();
+        }
+    });
+    assert!(
+        back <= first + 2.0 * m.h,
+        "torque back {back} s after release, a flying start takes {first} s"
+    );
+    assert!(back < 0.1);
+}
+
+#[test]
+fn below_vdc_min_the_pulses_block_and_the_diode_bit_says_when_the_model_is_outside() {
+    let omega = 400.0;
+    let mut m = torque_mode(omega, 500.0, &[]);
+    settle(&mut m, 0.05);
+    m.set(R::Vdc, 0.5 * start_value(R::Vdc_min));
+    m.step();
+    let status = m.geti(I::status);
+    assert_ne!(status & BLOCKED, 0);
+    // The open-circuit EMF ω_e |ψ_s| against what a nearly empty DC link clamps: the
+    // blocked diodes would conduct.
+    let emf = 2.0 * omega * m.get(R::psi_s);
+    assert!(std::f64::consts::SQRT_2 * emf > m.get(R::Vdc));
+    assert_ne!(status & 2048, 0);
+}
+
+#[test]
+fn p_grid_follows_the_sign_of_the_dc_link_power_through_a_stop() {
+    let aux = start_value(R::S_aux) * start_value(R::cos_phi_aux);
+    let n = 16.0;
+    let eta = start_value(R::eta_g) * start_value(R::eta_M) * start_value(R::eta_i);
+    let eta_gi = start_value(R::eta_g) * start_value(R::eta_i);
+    for plugging in [false, true] {
+        let mut m = lumped(25.0, 0.0, &[(B::plugging, plugging)]);
+        let mut drew_while_braking = 0usize;
+        m.run(6.0, |m| {
+            let (p_grid, p_dc, p_mech) = (m.get(R::P_grid), m.get(R::P_dc), m.get(R::P_mech));
+            let want = match (p_mech >= 0.0, p_dc >= 0.0) {
+                (true, true) => n * p_mech / eta + aux,
+                (false, false) => n * p_mech * eta + aux,
+                (false, true) => {
+                    drew_while_braking += 1;
+                    n * p_dc / eta_gi + aux
+                }
+                (true, false) => n * p_dc * eta_gi + aux,
+            };
+            assert!((p_grid - want).abs() <= 1e-9 * want.abs().max(aux));
+            // Drawn exactly when the DC link draws.
+            assert!(
+                (p_grid - aux) * p_dc >= 0.0,
+                "P_grid {p_grid} W for P_dc {p_dc} W"
+            );
+        });
+        if plugging {
+            // Braking below the break-even speed draws, and is counted as drawn.
+            assert!(drew_while_braking > 0);
+        }
+    }
+}
