@@ -1,5 +1,6 @@
 //! Streaming CSV for results: rows are batched and formatted and written by a writer thread
-//! (shortest round-trip floats with ryu), so the stepping thread only copies numbers. Memory
+//! (reals as shortest round-trip floats with ryu, integers as integers, booleans as 0 or 1:
+//! a column as its variable's type), so the stepping thread only copies numbers. Memory
 //! stays bounded (a bounded channel of batches) however long the run.
 //!
 //! What a process killed outright (SIGKILL, an FMU that crashes, a second Ctrl-C) leaves is
@@ -8,6 +9,7 @@
 //! A failed write (a full disk, a file-size limit) cuts the file back to its last whole row.
 
 use crate::error::{Error, Result};
+use crate::md::Type;
 use std::fs::File;
 use std::io::Write;
 use std::path::Path;
@@ -36,17 +38,22 @@ pub struct CsvWriter {
 }
 
 impl CsvWriter {
-    /// Creates `path` with the quoted `columns` as header (fmpy's format: no unit row).
+    /// Creates `path` with the quoted `columns` as header (fmpy's format: no unit row), each
+    /// a Real.
     pub fn create(path: &Path, columns: &[String]) -> Result<CsvWriter> {
-        CsvWriter::create_as(path, path, columns)
+        let columns: Vec<(String, Type)> =
+            columns.iter().map(|c| (c.clone(), Type::Real)).collect();
+        CsvWriter::create_as(path, path, &columns)
     }
 
     /// [`CsvWriter::create`] of a file written under the temporary name `path` and renamed
-    /// `name` when complete; errors name `name`.
-    pub fn create_as(path: &Path, name: &Path, columns: &[String]) -> Result<CsvWriter> {
+    /// `name` when complete, each column written as its type (an Integer's and a Boolean's
+    /// values are exact in the f64 a row holds); errors name `name`.
+    pub fn create_as(path: &Path, name: &Path, columns: &[(String, Type)]) -> Result<CsvWriter> {
         let mut file = File::create(path).map_err(Error::file("create", name))?;
         let name = name.display().to_string();
-        let header: Vec<String> = columns.iter().map(|c| format!("\"{c}\"")).collect();
+        let header: Vec<String> = columns.iter().map(|(c, _)| format!("\"{c}\"")).collect();
+        let types: Vec<Type> = columns.iter().map(|&(_, t)| t).collect();
         let mut text = format!("{}\n", header.join(",")).into_bytes();
         // The length of the file's whole lines.
         let mut whole = 0;
@@ -70,11 +77,15 @@ impl CsvWriter {
                     };
                     text.clear();
                     for row in batch.chunks(width) {
-                        for (k, x) in row.iter().enumerate() {
+                        for (k, (&x, &t)) in row.iter().zip(&types).enumerate() {
                             if k > 0 {
                                 text.push(b',');
                             }
-                            text.extend_from_slice(fmt.format(*x).as_bytes());
+                            match t {
+                                Type::Real => text.extend_from_slice(fmt.format(x).as_bytes()),
+                                Type::Integer => write!(text, "{}", x as i32)?,
+                                Type::Boolean => text.push(if x != 0.0 { b'1' } else { b'0' }),
+                            }
                         }
                         text.push(b'\n');
                     }
@@ -174,6 +185,30 @@ mod tests {
         assert_eq!(lines.len(), 5001);
         assert_eq!(lines[1], "0.0,-0.0");
         assert_eq!(lines[5000], "2499.5,-4999.0");
+        std::fs::remove_file(&path).ok();
+    }
+
+    #[test]
+    fn writes_each_column_as_its_type() {
+        let path = std::env::temp_dir().join(format!("cosim-csv-types-{}.csv", std::process::id()));
+        let columns = [
+            ("time".to_string(), Type::Real),
+            ("a.n".to_string(), Type::Integer),
+            ("a.b".to_string(), Type::Boolean),
+        ];
+        let mut w = CsvWriter::create_as(&path, &path, &columns).unwrap();
+        let extremes = [f64::from(i32::MIN), f64::from(i32::MAX)];
+        for (k, n) in [0.0, 3.0, -7.0].into_iter().chain(extremes).enumerate() {
+            w.row([k as f64 * 0.5, n, (k % 2) as f64]).unwrap();
+        }
+        w.finish().unwrap();
+        let text = std::fs::read_to_string(&path).unwrap();
+        let expected = format!(
+            "\"time\",\"a.n\",\"a.b\"\n0.0,0,0\n0.5,3,1\n1.0,-7,0\n1.5,{},1\n2.0,{},0\n",
+            i32::MIN,
+            i32::MAX
+        );
+        assert_eq!(text, expected);
         std::fs::remove_file(&path).ok();
     }
 }

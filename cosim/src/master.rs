@@ -13,7 +13,7 @@
 use crate::error::{Error, Result};
 use crate::fmu::Fmu;
 use crate::instance::Instance;
-use crate::md::{Causality, Kind, Variability};
+use crate::md::{Causality, Kind, Type, Variability};
 use crate::metrics::{MetricSpec, Metrics};
 use crate::output::OutputDir;
 use crate::scenario::{Algorithm, Condition, Scenario, split_ref};
@@ -22,11 +22,13 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 
-/// A resolved real variable: instance index and value reference.
+/// A resolved variable: instance index, value reference (FMI 2.0 numbers each type apart,
+/// so the two together name it) and the type it is exchanged as.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Var {
     pub inst: usize,
     pub vr: u32,
+    pub ty: Type,
 }
 
 struct Recorder {
@@ -39,25 +41,84 @@ struct Recorder {
     /// Cache slot of each column after the time.
     slots: Vec<usize>,
     /// The recorded variables grouped by instance, read when this recorder samples.
-    fetch: Vec<(usize, Reads)>,
+    fetch: Vec<(usize, Batch)>,
 }
 
-/// Reals of one instance read together (one `fmi2GetReal`) into the master's cache.
+/// A value of one of the exchanged types, through its own getter and setter; the cache
+/// holds it as f64, exactly.
+trait Value: Copy + Default {
+    fn get(inst: &mut Instance, vrs: &[u32], out: &mut [Self]) -> Result<()>;
+    fn set(inst: &mut Instance, vrs: &[u32], values: &[Self]) -> Result<()>;
+    fn to_f64(self) -> f64;
+    /// From the cache, which holds only values of this type at its slots.
+    fn from_f64(x: f64) -> Self;
+}
+
+impl Value for f64 {
+    fn get(inst: &mut Instance, vrs: &[u32], out: &mut [f64]) -> Result<()> {
+        inst.get_real(vrs, out)
+    }
+    fn set(inst: &mut Instance, vrs: &[u32], values: &[f64]) -> Result<()> {
+        inst.set_real(vrs, values)
+    }
+    fn to_f64(self) -> f64 {
+        self
+    }
+    fn from_f64(x: f64) -> f64 {
+        x
+    }
+}
+
+impl Value for i32 {
+    fn get(inst: &mut Instance, vrs: &[u32], out: &mut [i32]) -> Result<()> {
+        inst.get_integer(vrs, out)
+    }
+    fn set(inst: &mut Instance, vrs: &[u32], values: &[i32]) -> Result<()> {
+        inst.set_integer(vrs, values)
+    }
+    fn to_f64(self) -> f64 {
+        f64::from(self)
+    }
+    fn from_f64(x: f64) -> i32 {
+        x as i32
+    }
+}
+
+impl Value for bool {
+    fn get(inst: &mut Instance, vrs: &[u32], out: &mut [bool]) -> Result<()> {
+        inst.get_boolean(vrs, out)
+    }
+    fn set(inst: &mut Instance, vrs: &[u32], values: &[bool]) -> Result<()> {
+        inst.set_boolean(vrs, values)
+    }
+    fn to_f64(self) -> f64 {
+        f64::from(u8::from(self))
+    }
+    fn from_f64(x: f64) -> bool {
+        x != 0.0
+    }
+}
+
+/// Variables of one type and one instance exchanged in one call (one `fmi2GetReal`, one
+/// `fmi3SetInt32`, …): their value references, the cache slot of each (where a value read
+/// goes, or where an input's source is) and the call's buffer.
 #[derive(Debug, Clone, Default)]
-struct Reads {
+struct Group<T> {
     vrs: Vec<u32>,
-    /// Cache slot of each.
     slots: Vec<usize>,
-    buf: Vec<f64>,
+    buf: Vec<T>,
 }
 
-impl Reads {
-    fn push(&mut self, vr: u32, slot: usize) {
-        if !self.vrs.contains(&vr) {
-            self.vrs.push(vr);
-            self.slots.push(slot);
-            self.buf.push(f64::NAN);
+impl<T: Value> Group<T> {
+    /// Adds `vr` with its slot; false if it is in the group already.
+    fn push(&mut self, vr: u32, slot: usize) -> bool {
+        if self.vrs.contains(&vr) {
+            return false;
         }
+        self.vrs.push(vr);
+        self.slots.push(slot);
+        self.buf.push(T::default());
+        true
     }
 
     /// Reads the values into `buf`.
@@ -65,14 +126,69 @@ impl Reads {
         if self.vrs.is_empty() {
             return Ok(());
         }
-        inst.get_real(&self.vrs, &mut self.buf)
+        T::get(inst, &self.vrs, &mut self.buf)
     }
 
     /// Copies `buf` into the cache.
     fn store(&self, cache: &mut [f64]) {
         for (&slot, &x) in self.slots.iter().zip(&self.buf) {
-            cache[slot] = x;
+            cache[slot] = x.to_f64();
         }
+    }
+
+    /// Sets the values from the cache.
+    fn set(&mut self, inst: &mut Instance, cache: &[f64]) -> Result<()> {
+        if self.vrs.is_empty() {
+            return Ok(());
+        }
+        for (b, &slot) in self.buf.iter_mut().zip(&self.slots) {
+            *b = T::from_f64(cache[slot]);
+        }
+        T::set(inst, &self.vrs, &self.buf)
+    }
+}
+
+/// What the master exchanges with one instance together: a [`Group`] per type, so at most
+/// one call per type. The read after each step (coupling, conditions, metrics), a
+/// recorder's read, or the connected inputs and their sources.
+#[derive(Debug, Clone, Default)]
+struct Batch {
+    real: Group<f64>,
+    integer: Group<i32>,
+    boolean: Group<bool>,
+}
+
+impl Batch {
+    /// Adds `v` (of this batch's instance) with its slot; false if it is in already.
+    fn push(&mut self, v: Var, slot: usize) -> bool {
+        match v.ty {
+            Type::Real => self.real.push(v.vr, slot),
+            Type::Integer => self.integer.push(v.vr, slot),
+            Type::Boolean => self.boolean.push(v.vr, slot),
+        }
+    }
+
+    fn contains(&self, v: Var) -> bool {
+        match v.ty {
+            Type::Real => &self.real.vrs,
+            Type::Integer => &self.integer.vrs,
+            Type::Boolean => &self.boolean.vrs,
+        }
+        .contains(&v.vr)
+    }
+
+    /// Reads the values into the buffers.
+    fn get(&mut self, inst: &mut Instance) -> Result<()> {
+        self.real.get(inst)?;
+        self.integer.get(inst)?;
+        self.boolean.get(inst)
+    }
+
+    /// Copies the buffers into the cache.
+    fn store(&self, cache: &mut [f64]) {
+        self.real.store(cache);
+        self.integer.store(cache);
+        self.boolean.store(cache);
     }
 
     fn fetch(&mut self, inst: &mut Instance, cache: &mut [f64]) -> Result<()> {
@@ -80,26 +196,45 @@ impl Reads {
         self.store(cache);
         Ok(())
     }
-}
 
-/// The connected inputs of one instance, set together (one `fmi2SetReal`) from the cache.
-#[derive(Debug, Clone, Default)]
-struct Inputs {
-    vrs: Vec<u32>,
-    /// Cache slot of each input's source.
-    sources: Vec<usize>,
-    buf: Vec<f64>,
-}
-
-impl Inputs {
+    /// Sets the values from the cache.
     fn set(&mut self, inst: &mut Instance, cache: &[f64]) -> Result<()> {
-        if self.vrs.is_empty() {
-            return Ok(());
+        self.real.set(inst, cache)?;
+        self.integer.set(inst, cache)?;
+        self.boolean.set(inst, cache)
+    }
+}
+
+/// Sets one variable to `x`, a value of its type held as f64.
+fn set_one(inst: &mut Instance, v: Var, x: f64) -> Result<()> {
+    fn one<T: Value>(inst: &mut Instance, vr: u32, x: f64) -> Result<()> {
+        T::set(inst, &[vr], &[T::from_f64(x)])
+    }
+    match v.ty {
+        Type::Real => one::<f64>(inst, v.vr, x),
+        Type::Integer => one::<i32>(inst, v.vr, x),
+        Type::Boolean => one::<bool>(inst, v.vr, x),
+    }
+}
+
+/// `value` as a value of type `ty`, held as f64: a TOML float or integer for a Real, an
+/// integer within an Int32's range for an Integer (a float is refused, even 3.0: TOML tells
+/// them apart), a boolean for a Boolean; else why not, as "VALUE has …".
+fn typed(ty: Type, value: &toml::Value) -> std::result::Result<f64, String> {
+    match (ty, value) {
+        (Type::Real, toml::Value::Float(x)) => Ok(*x),
+        (Type::Real, toml::Value::Integer(n)) => Ok(*n as f64),
+        (Type::Integer, toml::Value::Integer(n)) => {
+            i32::try_from(*n).map(f64::from).map_err(|_| {
+                format!(
+                    "{n} is beyond an FMI Integer's range [{}, {}]",
+                    i32::MIN,
+                    i32::MAX
+                )
+            })
         }
-        for (b, &slot) in self.buf.iter_mut().zip(&self.sources) {
-            *b = cache[slot];
-        }
-        inst.set_real(&self.vrs, &self.buf)
+        (Type::Boolean, toml::Value::Boolean(b)) => Ok(f64::from(u8::from(*b))),
+        _ => Err(format!("{value} has the wrong type ({ty:?})")),
     }
 }
 
@@ -174,14 +309,16 @@ pub struct System {
     pub scenario: Scenario,
     instances: Vec<Instance>,
     order: Vec<usize>,
-    /// Latest value of every real the master reads, at the slot `slots` gives it.
+    /// Latest value of every variable the master reads (of any exchanged type, as f64), at
+    /// the slot `slots` gives it.
     cache: Vec<f64>,
-    /// The cache slot of each (instance, value reference) read, in the order first used.
-    slots: BTreeMap<(usize, u32), usize>,
-    /// Per instance: the reals to read after each of its steps (coupling, conditions).
-    reads: Vec<Reads>,
+    /// The cache slot of each (instance, type, value reference) read, in the order first used.
+    slots: BTreeMap<(usize, Type, u32), usize>,
+    /// Per instance: the variables to read after each of its steps (coupling, conditions,
+    /// metrics).
+    reads: Vec<Batch>,
     /// Per instance: its connected inputs and their sources.
-    inputs: Vec<Inputs>,
+    inputs: Vec<Batch>,
     /// Jacobi: the second thread and the instances it steps (created after a calibration).
     helper: Option<Helper>,
     /// Jacobi calibration: doStep ticks per instance over the first steps.
@@ -240,8 +377,8 @@ impl System {
             order: Vec::new(),
             cache: Vec::new(),
             slots: BTreeMap::new(),
-            reads: vec![Reads::default(); instances.len()],
-            inputs: vec![Inputs::default(); instances.len()],
+            reads: vec![Batch::default(); instances.len()],
+            inputs: vec![Batch::default(); instances.len()],
             helper: None,
             cost: vec![0; instances.len()],
             timer: timer_cost(),
@@ -277,17 +414,26 @@ impl System {
                 .ok_or_else(|| scenario_err(&sp, format!("connection '{c}' needs 'a.x -> b.y'")))?;
             let from = sys.resolve(&sp, l, &["output"])?;
             let to = sys.resolve(&sp, r, &["input"])?;
+            if from.ty != to.ty {
+                return Err(scenario_err(
+                    &sp,
+                    format!(
+                        "connection '{}': '{}' is {:?} and '{}' is {:?}, only like types can be connected",
+                        c.trim(),
+                        l.trim(),
+                        from.ty,
+                        r.trim(),
+                        to.ty
+                    ),
+                ));
+            }
             let slot = sys.read(from);
-            let inputs = &mut sys.inputs[to.inst];
-            if inputs.vrs.contains(&to.vr) {
+            if !sys.inputs[to.inst].push(to, slot) {
                 return Err(scenario_err(
                     &sp,
                     format!("input '{}' is connected twice", r.trim()),
                 ));
             }
-            inputs.vrs.push(to.vr);
-            inputs.sources.push(slot);
-            inputs.buf.push(f64::NAN);
         }
         for i in 0..sys.instances.len() {
             let inst = &mut sys.instances[i];
@@ -312,7 +458,8 @@ impl System {
             .ok_or_else(|| scenario_err(sp, format!("unknown instance '{name}'")))
     }
 
-    /// `instance.variable` of type Real with one of `causalities` (empty: any).
+    /// `instance.variable`, a scalar Real, Integer or Boolean with one of `causalities`
+    /// (empty: any).
     pub fn resolve(&self, sp: &str, text: &str, causalities: &[&str]) -> Result<Var> {
         let (i, v) = split_ref(text).ok_or_else(|| {
             scenario_err(sp, format!("'{}' is not 'instance.variable'", text.trim()))
@@ -334,16 +481,16 @@ impl System {
                 ),
             ));
         }
-        if sv.kind != Kind::Real {
+        let Some(ty) = sv.kind.exchanged() else {
             return Err(scenario_err(
                 sp,
                 format!(
-                    "'{}' is {:?}, only Real variables can be connected or recorded",
+                    "'{}' is {:?}, only Real, Integer and Boolean variables can be connected, recorded or set by a phase",
                     text.trim(),
                     sv.kind
                 ),
             ));
-        }
+        };
         if !causalities.is_empty() && !causalities.contains(&sv.causality.as_str()) {
             return Err(scenario_err(
                 sp,
@@ -358,6 +505,7 @@ impl System {
         Ok(Var {
             inst,
             vr: sv.value_reference,
+            ty,
         })
     }
 
@@ -372,39 +520,27 @@ impl System {
                 ),
             )
         })?;
-        let vr = sv.value_reference;
-        let bad = || {
-            scenario_err(
-                sp,
-                format!(
-                    "instance '{}': '{name}' = {value} has the wrong type ({:?})",
-                    self.instances[inst].name, sv.kind
-                ),
-            )
+        // FMI 2.0's enumerations are set as integers.
+        let ty = match sv.kind {
+            Kind::Enumeration => Some(Type::Integer),
+            kind => kind.exchanged(),
         };
-        match (sv.kind, value) {
-            (Kind::Real, toml::Value::Float(x)) => self.instances[inst].set_real(&[vr], &[*x]),
-            (Kind::Real, toml::Value::Integer(x)) => {
-                self.instances[inst].set_real(&[vr], &[*x as f64])
+        let typed = ty
+            .ok_or_else(|| format!("{value} has the wrong type ({:?})", sv.kind))
+            .and_then(|ty| typed(ty, value).map(|x| (ty, x)));
+        match typed {
+            Ok((ty, x)) => {
+                let v = Var {
+                    inst,
+                    vr: sv.value_reference,
+                    ty,
+                };
+                set_one(&mut self.instances[inst], v, x)
             }
-            (Kind::Integer | Kind::Enumeration, toml::Value::Integer(x)) => {
-                let x = i32::try_from(*x).map_err(|_| {
-                    scenario_err(
-                        sp,
-                        format!(
-                            "instance '{}': '{name}' = {x} is beyond an FMI Integer's range [{}, {}]",
-                            self.instances[inst].name,
-                            i32::MIN,
-                            i32::MAX
-                        ),
-                    )
-                })?;
-                self.instances[inst].set_integer(&[vr], &[x])
-            }
-            (Kind::Boolean, toml::Value::Boolean(b)) => {
-                self.instances[inst].set_boolean(&[vr], &[*b])
-            }
-            _ => Err(bad()),
+            Err(m) => Err(scenario_err(
+                sp,
+                format!("instance '{}': '{name}' = {m}", self.instances[inst].name),
+            )),
         }
     }
 
@@ -412,7 +548,7 @@ impl System {
     /// the value references.
     fn slot(&mut self, v: Var) -> usize {
         let cache = &mut self.cache;
-        *self.slots.entry((v.inst, v.vr)).or_insert_with(|| {
+        *self.slots.entry((v.inst, v.ty, v.vr)).or_insert_with(|| {
             cache.push(f64::NAN);
             cache.len() - 1
         })
@@ -421,7 +557,7 @@ impl System {
     /// Adds `v` to what is read after each step of its instance; returns its cache slot.
     fn read(&mut self, v: Var) -> usize {
         let slot = self.slot(v);
-        self.reads[v.inst].push(v.vr, slot);
+        self.reads[v.inst].push(v, slot);
         slot
     }
 
@@ -499,21 +635,23 @@ impl System {
         let mut plans = Vec::new();
         for r in self.scenario.record.clone() {
             let mut slots = Vec::new();
-            let mut fetch: Vec<(usize, Reads)> = Vec::new();
+            let mut columns = vec![("time".to_string(), Type::Real)];
+            let mut fetch: Vec<(usize, Batch)> = Vec::new();
             for v in &r.variables {
                 let var = self.resolve(sp, v, &[])?;
                 let slot = self.slot(var);
-                match fetch.iter_mut().find(|(i, _)| *i == var.inst) {
-                    Some((_, reads)) => reads.push(var.vr, slot),
+                let at = match fetch.iter().position(|(i, _)| *i == var.inst) {
+                    Some(at) => at,
                     None => {
-                        let mut reads = Reads::default();
-                        reads.push(var.vr, slot);
-                        fetch.push((var.inst, reads));
+                        fetch.push((var.inst, Batch::default()));
+                        fetch.len() - 1
                     }
-                }
+                };
+                fetch[at].1.push(var, slot);
                 slots.push(slot);
+                columns.push((v.trim().to_string(), var.ty));
             }
-            plans.push((r, slots, fetch));
+            plans.push((r, columns, slots, fetch));
         }
         let mut phases = Vec::new();
         for p in self.scenario.phases.clone() {
@@ -534,7 +672,10 @@ impl System {
             for (k, x) in &p.set {
                 let v = self.resolve(sp, k, &["input", "parameter"])?;
                 self.settable(sp, &p.name, k, v)?;
-                sets.push((v, *x));
+                let x = typed(v.ty, x).map_err(|m| {
+                    scenario_err(sp, format!("phase '{}': set '{}' = {m}", p.name, k.trim()))
+                })?;
+                sets.push((v, x));
             }
             phases.push((p, until, sets));
         }
@@ -542,6 +683,8 @@ impl System {
         for spec in observe.metrics {
             for v in spec.variables().map_err(|m| scenario_err(sp, m))? {
                 let var = self.resolve(sp, &v, &[])?;
+                spec.check_type(&v, Some(var.ty))
+                    .map_err(|m| scenario_err(sp, m))?;
                 metric_slots.insert(v, self.read(var));
             }
         }
@@ -566,11 +709,8 @@ impl System {
             }
         }
         let mut recorders: Vec<Recorder> = Vec::new();
-        for (r, slots, fetch) in plans {
+        for (r, columns, slots, fetch) in plans {
             let Some(out) = &out else { break };
-            let columns: Vec<String> = std::iter::once("time".to_string())
-                .chain(r.variables.iter().map(|v| v.trim().to_string()))
-                .collect();
             match crate::csv::CsvWriter::create_as(
                 &out.partial(&r.file),
                 &out.path(&r.file),
@@ -789,7 +929,7 @@ impl System {
     /// first instant.
     fn apply(&mut self, sets: &[(Var, f64)]) -> Result<()> {
         for &(v, x) in sets {
-            self.instances[v.inst].set_real(&[v.vr], &[x])?;
+            set_one(&mut self.instances[v.inst], v, x)?;
         }
         let mut touched: Vec<usize> = sets.iter().map(|(v, _)| v.inst).collect();
         touched.sort_unstable();
@@ -807,7 +947,7 @@ impl System {
         let sv = md
             .variables
             .iter()
-            .find(|s| s.value_reference == v.vr && s.kind == Kind::Real && !s.alias);
+            .find(|s| s.value_reference == v.vr && s.kind.exchanged() == Some(v.ty) && !s.alias);
         let why = match sv {
             Some(s)
                 if s.causality == Causality::Parameter && s.variability != Variability::Tunable =>
@@ -817,9 +957,7 @@ impl System {
                     s.variability
                 ))
             }
-            Some(s)
-                if s.causality == Causality::Input && self.inputs[v.inst].vrs.contains(&v.vr) =>
-            {
+            Some(s) if s.causality == Causality::Input && self.inputs[v.inst].contains(v) => {
                 Some("is a connected input: its connection overwrites it every step".to_string())
             }
             _ => None,
@@ -1017,7 +1155,7 @@ const CALIBRATION_STEPS: u64 = 200;
 /// while it lives (instances and read lists never move after `build`).
 struct Job {
     instance: *mut Instance,
-    reads: *mut Reads,
+    reads: *mut Batch,
 }
 
 struct Shared {

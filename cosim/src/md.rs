@@ -31,6 +31,29 @@ impl From<fmi_core::Kind> for Kind {
     }
 }
 
+/// The types the master exchanges during a run (reads, records, connects, sets in a phase):
+/// FMI 2.0's Real, Integer and Boolean, FMI 3.0's Float64, Int32 and Boolean. Each goes
+/// through its own getter and setter; the master's cache holds them all as f64, in which an
+/// Int32 and a Boolean (0 or 1) are exact.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Type {
+    Real,
+    Integer,
+    Boolean,
+}
+
+impl Kind {
+    /// The type the master exchanges a variable of this kind as, if any.
+    pub fn exchanged(self) -> Option<Type> {
+        match self {
+            Kind::Real => Some(Type::Real),
+            Kind::Integer => Some(Type::Integer),
+            Kind::Boolean => Some(Type::Boolean),
+            Kind::String | Kind::Enumeration | Kind::Other => None,
+        }
+    }
+}
+
 /// One `Unit` of `UnitDefinitions`: its SI base-unit exponents (kg, m, s, A, K, mol, cd,
 /// rad, in that order), factor and offset.
 #[derive(Debug, Clone, PartialEq)]

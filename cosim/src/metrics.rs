@@ -1,7 +1,11 @@
 //! Figures of a run computed while it runs, without keeping its recordings: the value at the
 //! end, the minimum, maximum, mean, RMS or standard deviation of one or more variables over
-//! a window, their time integral, the first time a condition holds, and the ratio of a
-//! harmonic of a signal to its fundamental.
+//! a window, their time integral, the first time a condition holds, the ratio of a
+//! harmonic of a signal to its fundamental, and the time or the number of steps in which a
+//! status bit is set.
+//!
+//! Every variable is a Real, an Integer or a Boolean (0 or 1), seen as the f64 the master's
+//! cache holds it as (exact for the last two).
 //!
 //! A metric sees the values at every communication point t_k = k·h of its window, the
 //! instant of a phase change belonging to both phases, and:
@@ -17,7 +21,13 @@
 //!   X_n = Σ x·e^{-jnθ} over the window (a rectangular window that follows the supply
 //!   frequency: the fundamental's leakage into order n is of the order of
 //!   1/(π·n·cycles), 3e-4 for the 5th over 200 cycles); no value over less than one period
-//!   (a frequency of 0, a window too short).
+//!   (a frequency of 0, a window too short);
+//! - `bit_time` / `bit_steps`: the time, s, or the number of steps in which `bit` (a power
+//!   of two) is set in an Integer variable, or in any of a list (a Boolean counts as 0 or 1,
+//!   so `bit = 1` is the time it is true). A step is the interval between two consecutive
+//!   samples of the window, and counts when the bit is set in the value at its end (a
+//!   status output describes the step it ends, as TractionMotor's `status` does), so the
+//!   window's first sample only opens it; `bit_time` sums those steps' lengths.
 //!
 //! `abs = true` takes |x| before any of the reductions but `first` and `harmonic`.
 //! A window is a phase (default: the whole run) less `from` seconds at its start, at most
@@ -27,6 +37,7 @@
 //! of its instance) or by [`Metrics::from_recording`] from a recording of every sample, so
 //! that both give the same numbers bit for bit.
 
+use crate::md::Type;
 use crate::scenario::Condition;
 use serde::Deserialize;
 
@@ -69,6 +80,12 @@ pub struct MetricSpec {
     pub order: Option<u32>,
     /// The variable holding the fundamental frequency, Hz.
     pub frequency: Option<String>,
+    /// An Integer (or a list: any of them) whose `bit` is watched: the time it is set, s …
+    pub bit_time: Option<Vars>,
+    /// … or the number of steps in which it is set.
+    pub bit_steps: Option<Vars>,
+    /// The bit of a `bit_time` or `bit_steps`: a power of two from 1 to 2^30.
+    pub bit: Option<i64>,
     #[serde(default)]
     pub abs: bool,
     /// The phase the window lies in (default: the whole run).
@@ -95,7 +112,15 @@ enum Kind {
     Reduce(Reduce),
     First(Vec<Condition>),
     Harmonic(u32),
+    /// The steps in which `mask` is set: their total length if `time`, else their number.
+    Bit {
+        mask: i32,
+        time: bool,
+    },
 }
+
+/// The highest bit a `bit` metric watches: an Int32's highest positive power of two.
+const HIGHEST_BIT: i64 = 1 << 30;
 
 impl MetricSpec {
     /// The kind and the variables it reads (for `harmonic`: the signal, then the
@@ -157,6 +182,35 @@ impl MetricSpec {
                 "metric '{name}': order and frequency belong to a harmonic"
             ));
         }
+        for (vars, time, word) in [
+            (&self.bit_time, true, "bit_time"),
+            (&self.bit_steps, false, "bit_steps"),
+        ] {
+            let Some(v) = vars else { continue };
+            let list = v.list();
+            if list.is_empty() {
+                return Err(format!("metric '{name}': {word} names no variable"));
+            }
+            let mask = match self.bit {
+                Some(b) if (1..=HIGHEST_BIT).contains(&b) && b & (b - 1) == 0 => b as i32,
+                Some(b) => {
+                    return Err(format!(
+                        "metric '{name}': bit = {b} is not a power of two from 1 to 2^30 ({HIGHEST_BIT})"
+                    ));
+                }
+                None => {
+                    return Err(format!(
+                        "metric '{name}': {word} needs a bit (a power of two: 1, 2, 4, …)"
+                    ));
+                }
+            };
+            kinds.push((Kind::Bit { mask, time }, list));
+        }
+        if self.bit.is_some() && self.bit_time.is_none() && self.bit_steps.is_none() {
+            return Err(format!(
+                "metric '{name}': bit belongs to bit_time or bit_steps"
+            ));
+        }
         if self.abs && !matches!(kinds.first(), Some((Kind::Reduce(_), _))) {
             return Err(format!(
                 "metric '{name}': abs applies to final, min, max, mean, rms, std and integral"
@@ -178,7 +232,7 @@ impl MetricSpec {
         match kinds.len() {
             1 => Ok(kinds.remove(0)),
             0 => Err(format!(
-                "metric '{name}' needs one of final, min, max, mean, rms, std, integral, first, harmonic"
+                "metric '{name}' needs one of final, min, max, mean, rms, std, integral, first, harmonic, bit_time, bit_steps"
             )),
             _ => Err(format!("metric '{name}' names more than one kind")),
         }
@@ -187,6 +241,23 @@ impl MetricSpec {
     /// Every variable the metric reads (checked against the model descriptions).
     pub fn variables(&self) -> Result<Vec<String>, String> {
         self.kind().map(|(_, v)| v)
+    }
+
+    /// Whether `variable`, one the metric reads, may be of the type `ty` (`None`: a type
+    /// the master does not exchange): any exchanged type, an Integer or a Boolean for the
+    /// bits of `bit_time` and `bit_steps`.
+    pub fn check_type(&self, variable: &str, ty: Option<Type>) -> Result<(), String> {
+        let name = &self.name;
+        let bits = matches!(self.kind(), Ok((Kind::Bit { .. }, _)));
+        match ty {
+            Some(Type::Real) if bits => Err(format!(
+                "metric '{name}': '{variable}' is Real: bit_time and bit_steps watch an Integer (or a Boolean)"
+            )),
+            Some(_) => Ok(()),
+            None => Err(format!(
+                "metric '{name}': '{variable}' is not a scalar Real, Integer or Boolean"
+            )),
+        }
     }
 }
 
@@ -205,6 +276,8 @@ struct Acc {
     /// The previous sample's time and value (integral), or frequency (harmonic).
     prev: Option<(f64, f64)>,
     first: Option<f64>,
+    /// Steps in which a bit was set (`bit_steps`).
+    steps: u64,
     theta: f64,
     fundamental: (f64, f64),
     harmonic: (f64, f64),
@@ -377,6 +450,16 @@ impl Metric {
                 }
                 a.prev = Some((t, 0.0));
             }
+            Kind::Bit { mask, .. } => {
+                let set = self.slots.iter().any(|&s| (values[s] as i32) & mask != 0);
+                // A step of the window ends here (the first sample only opens it).
+                if let Some((tp, _)) = a.prev.filter(|_| set) {
+                    a.steps += 1;
+                    a.integral += t - tp;
+                }
+                a.n += 1;
+                a.prev = Some((t, 0.0));
+            }
             Kind::Harmonic(order) => {
                 let (x, f) = (values[self.slots[0]], values[self.slots[1]]);
                 if let Some((tp, fp)) = a.prev {
@@ -410,6 +493,8 @@ impl Metric {
                 Reduce::Integral => a.integral,
             }),
             Kind::First(_) => a.first,
+            Kind::Bit { time: true, .. } => Some(a.integral),
+            Kind::Bit { time: false, .. } => Some(a.steps as f64),
             // Less than one period of the fundamental (a frequency of 0, a window too
             // short) resolves no harmonic.
             Kind::Harmonic(_) => {

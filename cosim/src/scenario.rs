@@ -45,9 +45,11 @@ pub struct Simulation {
 #[serde(deny_unknown_fields)]
 pub struct Phase {
     pub name: String,
-    /// Inputs set when the phase begins: `"instance.variable" = value`.
+    /// Inputs (or tunable parameters) set when the phase begins: `"instance.variable" =
+    /// value`, a TOML float or integer for a Real, an integer for an Integer, a boolean for
+    /// a Boolean (checked against the variable's type when a system is built).
     #[serde(default)]
-    pub set: BTreeMap<String, f64>,
+    pub set: BTreeMap<String, toml::Value>,
     /// The phase ends after this many seconds (at least one step) …
     pub duration: Option<f64>,
     /// … or, instead, when this condition holds: `"instance.variable >= value"` (also <=,
@@ -239,9 +241,14 @@ impl Phase {
             }
             (None, _) => {}
         }
-        match self.set.iter().find(|(_, x)| !x.is_finite()) {
+        let bad = self.set.iter().find_map(|(target, x)| match x {
+            toml::Value::Float(x) if !x.is_finite() => Some((target, shown(*x))),
+            toml::Value::Float(_) | toml::Value::Integer(_) | toml::Value::Boolean(_) => None,
+            other => Some((target, other.to_string())),
+        });
+        match bad {
             Some((target, x)) => Err(format!(
-                "phase '{name}': set '{target}' = {x} is not a finite number"
+                "phase '{name}': set '{target}' = {x} is not a finite number, an integer or a boolean"
             )),
             None => Ok(()),
         }

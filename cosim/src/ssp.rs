@@ -106,19 +106,19 @@ pub fn write(
     }
     // The first phase's set-points (at the start time), per instance, and what later phases
     // change.
-    let mut first: BTreeMap<&str, Vec<(&str, f64)>> = BTreeMap::new();
-    let mut current: BTreeMap<&str, f64> = BTreeMap::new();
+    let mut first: BTreeMap<&str, Vec<(&str, &toml::Value)>> = BTreeMap::new();
+    let mut current: BTreeMap<&str, &toml::Value> = BTreeMap::new();
     let mut notes = Vec::new();
     for (k, phase) in scenario.phases.iter().enumerate() {
         let mut changed = Vec::new();
         for (target, value) in &phase.set {
             let (inst, var) = split_ref(target).ok_or_else(|| io(target))?;
             if k == 0 {
-                first.entry(inst).or_default().push((var, *value));
-            } else if current.get(target.as_str()) != Some(value) {
+                first.entry(inst).or_default().push((var, value));
+            } else if current.get(target.as_str()) != Some(&value) {
                 changed.push(format!("{target} = {value}"));
             }
-            current.insert(target, *value);
+            current.insert(target, value);
         }
         if !changed.is_empty() {
             notes.push(format!(
@@ -208,7 +208,10 @@ pub fn write(
         close(&mut w, "ssd:Connectors")?;
 
         let mut bound: Vec<(&str, Kind, (&'static str, String))> = Vec::new();
-        for (name, value) in &inst.parameters {
+        // The start values, then the first phase's set-points over them.
+        let starts = inst.parameters.iter().map(|(n, v)| (n.as_str(), v));
+        let sets = first.get(inst.name.as_str()).into_iter().flatten().copied();
+        for (name, value) in starts.chain(sets) {
             let v = md
                 .variable(name)
                 .ok_or_else(|| io(format!("'{}' has no variable '{name}'", inst.name)))?;
@@ -218,26 +221,7 @@ pub fn write(
                     inst.name, v.kind
                 ))
             })?;
-            bound.push((name, v.kind, text));
-        }
-        for (name, value) in first.get(inst.name.as_str()).into_iter().flatten() {
-            let v = md
-                .variable(name)
-                .ok_or_else(|| io(format!("'{}' has no variable '{name}'", inst.name)))?;
-            let integral = value.fract() == 0.0 && value.abs() < 9e15;
-            let text = value_text(v.kind, &toml::Value::Float(*value))
-                .or_else(|| {
-                    integral
-                        .then(|| value_text(v.kind, &toml::Value::Integer(*value as i64)))
-                        .flatten()
-                })
-                .ok_or_else(|| {
-                    io(format!(
-                        "{}.{name} = {value}: not a value of its type {:?}",
-                        inst.name, v.kind
-                    ))
-                })?;
-            bound.retain(|(n, ..)| n != name);
+            bound.retain(|(n, ..)| *n != name);
             bound.push((name, v.kind, text));
         }
         if !bound.is_empty() {

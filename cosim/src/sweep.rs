@@ -295,8 +295,11 @@ impl Sweep {
                         }
                     )));
                 }
-                if a.phase.is_some() && v.kind != Kind::Real {
-                    return Err(axis(format!("'{t}' is {:?}: a phase sets Reals", v.kind)));
+                if a.phase.is_some() && v.kind.exchanged().is_none() {
+                    return Err(axis(format!(
+                        "'{t}' is {:?}: a phase sets Reals, Integers and Booleans",
+                        v.kind
+                    )));
                 }
                 kinds.push((t, v.kind));
             }
@@ -375,12 +378,8 @@ impl Sweep {
             names.push(&m.name);
             for v in m.variables().map_err(err)? {
                 let sv = variable(&v).map_err(|e| err(format!("metric '{}': {e}", m.name)))?;
-                if sv.kind != Kind::Real || sv.array {
-                    return Err(err(format!(
-                        "metric '{}': '{v}' is not a scalar Real",
-                        m.name
-                    )));
-                }
+                m.check_type(&v, sv.kind.exchanged().filter(|_| !sv.array))
+                    .map_err(err)?;
             }
             if let Some(p) = m.phase.as_ref().filter(|p| !phase_names.contains(p)) {
                 return Err(err(format!(
@@ -443,13 +442,8 @@ impl Sweep {
             for target in &a.set {
                 match &a.phase {
                     Some(p) => {
-                        let x = match value {
-                            toml::Value::Integer(n) => *n as f64,
-                            toml::Value::Float(x) => *x,
-                            _ => unreachable!("checked on loading"),
-                        };
                         for ph in s.phases.iter_mut().filter(|q| &q.name == p) {
-                            ph.set.insert(target.trim().to_string(), x);
+                            ph.set.insert(target.trim().to_string(), value.clone());
                         }
                     }
                     None => s

@@ -6,7 +6,7 @@
 #[allow(dead_code)]
 mod common;
 
-use common::{coupling, fmus, root, run, tmp};
+use common::{coupling, fmus, fmus3, root, run, tmp};
 use cosim::md::{self, Kind};
 use std::path::{Path, PathBuf};
 
@@ -107,12 +107,6 @@ fn an_fmi3_value_reference_used_twice_is_refused() {
             .unwrap_err()
             .contains("instantiationToken")
     );
-}
-
-fn fmus3() -> (PathBuf, PathBuf) {
-    fmus();
-    let dir = root().join("target/fmu/fmi3");
-    (dir.join("TractionMotor.fmu"), dir.join("MotorCar.fmu"))
 }
 
 /// The paper-cycle system from `motor` and `car` for 0.3 s at speed control, recording the

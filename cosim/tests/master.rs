@@ -118,7 +118,10 @@ fn bad_input_names_the_culprit() {
             "\"motor1.T_e -> car.v\"",
             "'car.v' has causality output, expected input",
         ),
-        ("\"motor1.vector -> car.T_m1\"", "only Real variables"),
+        (
+            "\"motor1.vector -> car.T_m1\"",
+            "connection 'motor1.vector -> car.T_m1': 'motor1.vector' is Integer and 'car.T_m1' is Real, only like types can be connected",
+        ),
         ("\"motor1.T_e car.T_m1\"", "needs 'a.x -> b.y'"),
     ] {
         let p = scenario(&dir, sim, conn);

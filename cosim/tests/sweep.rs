@@ -181,6 +181,55 @@ fn metrics_of_synthetic_signals_match_their_closed_forms() {
 }
 
 #[test]
+fn status_bits_of_a_synthetic_counter_match_their_closed_forms() {
+    // A status s_k = k mod 8 and its flag 4 (set for k mod 8 in 4 … 7) every 0.1 ms for
+    // 1 s; phase "a" from 0, "b" from 0.6 s. A step counts when the sample at its end has the
+    // bit, so over a window of samples k0 … k1 the steps k0 + 1 … k1 count.
+    let (h, n) = (1e-4, 10_000u64);
+    let rows = (0..=n).map(|k| vec![k as f64 * h, (k % 8) as f64]);
+    let columns: Vec<String> = ["time", "m.s"].map(String::from).into();
+    let phases = vec![("a".to_string(), 0.0), ("b".to_string(), 0.6)];
+    let m = specs(
+        r#"
+        [[metrics]]
+        name = "steps"
+        bit_steps = "m.s"
+        bit = 4
+        [[metrics]]
+        name = "time_b"
+        bit_time = "m.s"
+        bit = 4
+        phase = "b"
+        [[metrics]]
+        name = "ones_a"
+        bit_steps = "m.s"
+        bit = 1
+        phase = "a"
+        from = 0.1
+        to = 0.2
+        [[metrics]]
+        name = "never"
+        bit_steps = "m.s"
+        bit = 8
+        "#,
+    );
+    let v = Metrics::from_recording(&m, &phases, &columns, rows).unwrap();
+    let flagged = |k0: u64, k1: u64, bit: u64| (k0 + 1..=k1).filter(|k| (k % 8) & bit != 0).count();
+    // Half of the 10 000 steps; of the 4000 of phase "b", half, each 0.1 ms; the odd steps
+    // 1001 … 2000 of phase "a"'s window 0.1 … 0.2 s; bit 8 never.
+    assert_eq!(value(&v, "steps"), Some(flagged(0, n, 4) as f64));
+    assert_eq!(flagged(0, n, 4), 5000);
+    let time_b = value(&v, "time_b").unwrap();
+    assert!(
+        (time_b - flagged(6000, n, 4) as f64 * h).abs() < 1e-12,
+        "{time_b}"
+    );
+    assert!((time_b - 0.2).abs() < 1e-12, "{time_b}");
+    assert_eq!(value(&v, "ones_a"), Some(500.0));
+    assert_eq!(value(&v, "never"), Some(0.0));
+}
+
+#[test]
 fn bad_metrics_are_refused_naming_the_culprit() {
     for (text, needle) in [
         (

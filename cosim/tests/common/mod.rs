@@ -1,4 +1,5 @@
-//! Helpers of the master's tests (`master.rs`, `hostile.rs`): the project's FMUs, scratch
+//! Helpers of the master's tests (`master.rs`, `hostile.rs`, …): the project's FMUs of both
+//! FMI versions, scratch
 //! folders, the paper-cycle system as a scenario, running it, reading its CSVs, and FMUs
 //! repacked with an edited model description, test FMUs built from C, waiting for a file.
 
@@ -26,6 +27,13 @@ pub fn fmus() -> (PathBuf, PathBuf) {
             assert!(ok, "scripts/build-fmus failed");
         }
     });
+    (dir.join("TractionMotor.fmu"), dir.join("MotorCar.fmu"))
+}
+
+/// The FMI 3.0 FMUs of the same models (`scripts/build-fmus` writes both versions).
+pub fn fmus3() -> (PathBuf, PathBuf) {
+    fmus();
+    let dir = root().join("target/fmu/fmi3");
     (dir.join("TractionMotor.fmu"), dir.join("MotorCar.fmu"))
 }
 
@@ -118,40 +126,58 @@ pub fn pack(out: &Path, entries: &[(&str, &[u8])]) {
     z.finish().unwrap();
 }
 
-/// The FMI functions a test FMU from C leaves out, each returning fmi2OK (a stub taking no
-/// arguments: the C calling convention lets the caller pass any).
+/// The FMI functions of both versions that return a status, each as a weak stub returning
+/// OK (taking no arguments: the C calling convention lets the caller pass any), in a
+/// translation unit of their own, so that a test FMU from C defines just what it needs and
+/// the linker keeps its definitions over these.
 const C_OK_STUBS: &str = "
-#define OK(f) int f(void) { return 0; }
+#define OK(f) __attribute__((weak)) int f(void) { return 0; }
 OK(fmi2SetDebugLogging) OK(fmi2SetupExperiment) OK(fmi2EnterInitializationMode)
-OK(fmi2ExitInitializationMode) OK(fmi2Terminate) OK(fmi2Reset) OK(fmi2GetInteger)
-OK(fmi2GetBoolean) OK(fmi2GetString) OK(fmi2SetReal) OK(fmi2SetBoolean) OK(fmi2SetString)
-OK(fmi2GetFMUstate) OK(fmi2SetFMUstate) OK(fmi2FreeFMUstate) OK(fmi2SerializedFMUstateSize)
-OK(fmi2SerializeFMUstate) OK(fmi2DeSerializeFMUstate) OK(fmi2GetDirectionalDerivative)
-OK(fmi2SetRealInputDerivatives) OK(fmi2GetRealOutputDerivatives) OK(fmi2CancelStep)
-OK(fmi2GetStatus) OK(fmi2GetRealStatus) OK(fmi2GetIntegerStatus) OK(fmi2GetBooleanStatus)
+OK(fmi2ExitInitializationMode) OK(fmi2Terminate) OK(fmi2Reset) OK(fmi2GetReal)
+OK(fmi2GetInteger) OK(fmi2GetBoolean) OK(fmi2GetString) OK(fmi2SetReal) OK(fmi2SetInteger)
+OK(fmi2SetBoolean) OK(fmi2SetString) OK(fmi2GetFMUstate) OK(fmi2SetFMUstate)
+OK(fmi2FreeFMUstate) OK(fmi2SerializedFMUstateSize) OK(fmi2SerializeFMUstate)
+OK(fmi2DeSerializeFMUstate) OK(fmi2GetDirectionalDerivative) OK(fmi2SetRealInputDerivatives)
+OK(fmi2GetRealOutputDerivatives) OK(fmi2DoStep) OK(fmi2CancelStep) OK(fmi2GetStatus)
+OK(fmi2GetRealStatus) OK(fmi2GetIntegerStatus) OK(fmi2GetBooleanStatus)
 OK(fmi2GetStringStatus)
+OK(fmi3SetDebugLogging) OK(fmi3EnterInitializationMode) OK(fmi3ExitInitializationMode)
+OK(fmi3Terminate) OK(fmi3Reset) OK(fmi3GetFloat64) OK(fmi3SetFloat64) OK(fmi3GetInt32)
+OK(fmi3SetInt32) OK(fmi3GetBoolean) OK(fmi3SetBoolean) OK(fmi3GetFMUState)
+OK(fmi3SetFMUState) OK(fmi3FreeFMUState) OK(fmi3SerializedFMUStateSize)
+OK(fmi3SerializeFMUState) OK(fmi3DeserializeFMUState) OK(fmi3DoStep)
 ";
 
-/// A test FMU from C: `c_source` (with [`C_OK_STUBS`] for the functions it does not define)
-/// built with the C compiler into `dir/<id>.so` and packed with `xml` (whose model
-/// identifier is `id`) as `dir/<id>.fmu`.
+/// A test FMU from C: `c_source` (with [`C_OK_STUBS`] for the status functions it does not
+/// define; `FMI3` defined when `xml` declares FMI 3.0, so one source may serve both
+/// versions) built with the C compiler into `dir/<id>.so` and packed with `xml` (whose
+/// model identifier is `id`) as `dir/<id>.fmu`, in the version's platform folder.
 pub fn c_fmu(dir: &Path, id: &str, c_source: &str, xml: &str) -> PathBuf {
-    let (c, so) = (dir.join(format!("{id}.c")), dir.join(format!("{id}.so")));
-    std::fs::write(&c, format!("{c_source}{C_OK_STUBS}")).unwrap();
+    let (c, stubs, so) = (
+        dir.join(format!("{id}.c")),
+        dir.join(format!("{id}-stubs.c")),
+        dir.join(format!("{id}.so")),
+    );
+    std::fs::write(&c, c_source).unwrap();
+    std::fs::write(&stubs, C_OK_STUBS).unwrap();
+    let fmi3 = xml.contains("fmiVersion=\"3.0\"");
     let built = std::process::Command::new("cc")
         .args(["-shared", "-fPIC", "-o"])
         .arg(&so)
+        .args(fmi3.then_some("-DFMI3"))
         .arg(&c)
+        .arg(&stubs)
         .status()
         .unwrap();
     assert!(built.success(), "cc failed on the {id} test FMU");
     let fmu = dir.join(format!("{id}.fmu"));
+    let platform = if fmi3 { "x86_64-linux" } else { "linux64" };
     pack(
         &fmu,
         &[
             ("modelDescription.xml", xml.as_bytes()),
             (
-                &format!("binaries/linux64/{id}.so"),
+                &format!("binaries/{platform}/{id}.so"),
                 &std::fs::read(&so).unwrap(),
             ),
         ],
