@@ -77,8 +77,11 @@ struct State {
     t: f64,
     next_sample: u64,
     dtc: Dtc,
-    /// `status` of the last step (a warning is logged when a flag rises).
+    /// `status` of the last step.
     status: u16,
+    /// When each flag of [`WARNINGS`] was last set (−∞: never): a flag that rises after
+    /// [`EPISODE_GAP`] clear starts an episode and logs its warning.
+    flagged: [f64; WARNINGS.len()],
     /// The pulses are blocked over the present sample interval: the stator is open.
     open: bool,
     /// Largest `|i_s|²` at the samples of the present step (reset at each step).
@@ -97,6 +100,10 @@ const BLOCKED: u16 = 1024;
 const DIODES: u16 = 2048;
 /// Every flag `status` may hold.
 const ALL_FLAGS: i32 = 4095;
+/// How long a flag must stay clear before its next rise counts as a new episode (and warns
+/// again), s: a flag that flickers at a threshold (a speed hovering at the fade's start, the
+/// current guard acting every few samples) logs once.
+const EPISODE_GAP: f64 = 0.1;
 
 /// What a rising status flag means, for the warning.
 const WARNINGS: [(u16, &str); 10] = [
@@ -368,6 +375,7 @@ impl State {
             next_sample: 0,
             dtc: Dtc::default(),
             status: 0,
+            flagged: [f64::NEG_INFINITY; WARNINGS.len()],
             open: false,
             peak: 0.0,
         }
@@ -415,6 +423,13 @@ impl State {
         }
         let ts = cfg.dtc.ts;
         let next = self.t0 + self.next_sample as f64 * ts;
+        if self
+            .flagged
+            .iter()
+            .any(|&x| x.is_nan() || x == f64::INFINITY || x > self.t)
+        {
+            return Err("a status flag set after the present time".into());
+        }
         if self.t < self.t0 || next < self.t - 1e-6 * ts || next > self.t + ts * (1.0 + 1e-6) {
             return Err(format!(
                 "times out of order: start {}, now {}, next sample {next}",
@@ -628,12 +643,16 @@ impl TractionMotor {
         if st.omega.abs() > cfg.dtc.envelope.omega_max {
             status |= OVERSPEED;
         }
-        let risen = status & !st.status;
-        for (flag, what) in WARNINGS {
+        for ((flag, what), last) in WARNINGS.into_iter().zip(st.flagged.iter_mut()) {
+            if status & flag == 0 {
+                continue;
+            }
+            let new_episode = st.t - *last > EPISODE_GAP;
+            *last = st.t;
             // In speed mode the PI limited to the rating is ordinary operation (a limit set by
             // the voltage is not: event::VOLTAGE says so in both modes).
             let ordinary = flag == event::LIMITED && !cfg.torque_mode;
-            if risen & flag != 0 && !ordinary {
+            if new_episode && !ordinary {
                 let asked = if cfg.torque_mode {
                     format!("T_ref_in {demand:.1} N.m, ")
                 } else {
@@ -790,6 +809,9 @@ impl fmi_core::Model for TractionMotor {
         ] {
             w.f64(x);
         }
+        for x in st.flagged {
+            w.f64(x);
+        }
         w.u64(st.next_sample);
         w.u64(d.samples);
         w.u64(d.off_samples);
@@ -811,6 +833,10 @@ impl fmi_core::Model for TractionMotor {
         }
         let mut f = [0.0; 11];
         for x in f.iter_mut() {
+            *x = r.f64()?;
+        }
+        let mut flagged = [0.0; WARNINGS.len()];
+        for x in flagged.iter_mut() {
             *x = r.f64()?;
         }
         let next_sample = r.u64()?;
@@ -866,6 +892,7 @@ impl fmi_core::Model for TractionMotor {
             next_sample,
             dtc,
             status,
+            flagged,
             open,
             peak: 0.0,
         };

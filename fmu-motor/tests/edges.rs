@@ -8,6 +8,7 @@ mod common;
 
 use common::{Motor, circuit_at_slip, default_machine, start_value};
 use fmu_motor::variables::{B, I, R};
+use std::sync::{Arc, Mutex};
 
 /// Status bits (the `status` output's description).
 const MAGNETISING: i32 = 1;
@@ -175,6 +176,7 @@ fn a_stop_from_20_kmh_in_speed_control_ends_at_rest_without_rolling_back() {
     let omega0 = 20.0 / 3.6 / 0.43 * 69.0 / 29.0;
     for plugging in [false, true] {
         let mut m = lumped(omega0, 0.0, &[(B::plugging, plugging)]);
+        let log = m.messages();
         let mut lowest = f64::INFINITY;
         let mut draw = common::Mean::default();
         m.run(12.0, |m| {
@@ -210,6 +212,10 @@ fn a_stop_from_20_kmh_in_speed_control_ends_at_rest_without_rolling_back() {
         let mut worst = 0.0f64;
         m.run(1.0, |m| worst = worst.max(m.get(R::T_ref).abs()));
         assert_eq!(worst, 0.0, "plugging {plugging}: torque {worst} at rest");
+        // One warning per episode, however often the flag flickers at the fade's threshold.
+        let log = log.lock().unwrap();
+        let faded = log.iter().filter(|m| m.contains("brake faded")).count();
+        assert_eq!(faded, usize::from(!plugging), "{log:#?}");
     }
 }
 
@@ -442,4 +448,40 @@ fn p_grid_follows_the_sign_of_the_dc_link_power_through_a_stop() {
             assert!(drew_while_braking > 0);
         }
     }
+}
+
+#[test]
+fn a_flag_flickering_at_its_threshold_warns_once_per_episode() {
+    // A braking demand at the fade's ramp (T_max·(ω − end)/(start − end)) with the speed
+    // jittering across the speed where the ramp meets it, as a mesh oscillation makes it.
+    let (start, end) = (
+        start_value(R::omega_fade_start),
+        start_value(R::omega_fade_end),
+    );
+    let demand = 0.6 * start_value(R::T_max);
+    let w = end + 0.6 * (start - end);
+    let mut m = torque_mode(w + 0.1, -demand, &[]);
+    settle(&mut m, 0.0);
+    let log = m.messages();
+    let faded = |log: &Arc<Mutex<Vec<String>>>| {
+        let log = log.lock().unwrap();
+        log.iter().filter(|m| m.contains("brake faded")).count()
+    };
+    let (mut rises, mut last) = (0, false);
+    for k in 0..100 {
+        m.set(R::omega_m, if k % 2 == 0 { w - 0.1 } else { w + 0.1 });
+        m.run(0.01, |m| {
+            let on = m.geti(I::status) & BRAKE_FADE != 0;
+            rises += usize::from(on && !last);
+            last = on;
+        });
+    }
+    assert!(rises >= 40, "the flag rose only {rises} times");
+    assert_eq!(faded(&log), 1, "{:#?}", log.lock().unwrap());
+    // Clear for longer than an episode's gap, then back: a new episode, a new warning.
+    m.set(R::omega_m, start + 5.0);
+    m.run(0.3, |m| assert_eq!(m.geti(I::status) & BRAKE_FADE, 0));
+    m.set(R::omega_m, w - 0.1);
+    m.run(0.05, |_| {});
+    assert_eq!(faded(&log), 2, "{:#?}", log.lock().unwrap());
 }

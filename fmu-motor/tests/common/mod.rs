@@ -2,11 +2,13 @@
 //! functions use (the ABI tests call the C functions themselves).
 #![allow(dead_code)]
 
+use fmi_core::Logger;
 use fmi_core::instance::Instance;
 use fmu_motor::TractionMotor;
 use fmu_motor::machine::MachineParams;
 use fmu_motor::variables::{B, I, R};
 use num_complex::Complex64 as C;
+use std::sync::{Arc, Mutex};
 
 pub struct Motor {
     pub inst: Instance<TractionMotor>,
@@ -38,6 +40,19 @@ impl Motor {
             .exit_initialization_mode("test")
             .expect("valid parameters");
         m
+    }
+
+    /// Captures every message the instance logs from now on (all categories on).
+    pub fn messages(&mut self) -> Arc<Mutex<Vec<String>>> {
+        let log = Arc::new(Mutex::new(Vec::new()));
+        let sink = log.clone();
+        self.inst.logger = Logger::new(
+            Some(Box::new(move |_, _, message: &str| {
+                sink.lock().unwrap().push(message.to_string())
+            })),
+            true,
+        );
+        log
     }
 
     /// Torque control at a fixed rotor speed.
