@@ -1,7 +1,8 @@
 """TractionMotor.fmu's torque-speed envelope through fmpy's FMU2Slave (mirrors the Rust tests
 in fmu-motor/tests/envelope.rs): full torque commands in the constant-power, field-weakening
 region and braking at omega_max, a braking flying start in speed control, coasting at zero
-torque, and the one warning a command beyond the envelope logs.
+torque, the one warning a command beyond the envelope logs, the DC-link voltage driven as an
+input (the envelope follows it) and pulse blocking.
 
 The expectations are computed here, from the parameters' start values in the model
 description, with the machine's T-equivalent circuit in the synchronous frame of the stator
@@ -42,12 +43,15 @@ def env(model):
 class Envelope:
     """The drive's envelope from the declared start values and the T-equivalent circuit."""
 
-    def __init__(self, md):
+    def __init__(self, md, vdc=None):
+        # Parameters and inputs (Vdc is an input) at their start values.
         self.p = p = {
             v.name: float(v.start)
             for v in md.modelVariables
-            if v.causality == "parameter" and v.type in ("Real", "Integer")
+            if v.causality in ("parameter", "input") and v.type in ("Real", "Integer")
         }
+        if vdc is not None:
+            p["Vdc"] = vdc
         self.ls, self.lr, self.lm = p["Lm"] + p["Lls"], p["Lm"] + p["Llr"], p["Lm"]
         self.n_p = p["n_p"]
         # Slip frequencies (electrical, rad/s) fine enough for a 1e-6 relative maximum.
@@ -219,3 +223,42 @@ def test_command_beyond_the_envelope_warns_once(model, env):
     beyond = [m for m in messages if "beyond the envelope" in m[2]]
     assert len(beyond) == 1, beyond
     assert beyond[0][:2] == (1, "logStatusWarning")  # fmi2Warning
+
+
+def test_dc_link_voltage_as_an_input_moves_the_envelope(model, env):
+    """Vdc 3000 -> 2000 -> 3000 V at 400 rad/s with a full command: each voltage's envelope
+    (computed here for that voltage) within 2 %, reached within 50 ms of the step."""
+    omega = 400.0
+    drive = torque_mode(model, omega, 1.2 * env.p["T_max"])
+    drive.record(0.3)
+    md = model[0]
+    for vdc in (3000.0, 2000.0, 3000.0):
+        want = Envelope(md, vdc=vdc).torque(omega)
+        drive.set(Vdc=vdc)
+        r = drive.record(0.25)
+        mean = r["T_e_avg"][r["t"] > 0.05].mean()
+        print(f"{vdc:.0f} V at {omega} rad/s: {mean:.1f} N.m, envelope {want:.1f}")
+        assert abs(r["T_limit"][-1] - want) <= 1e-3 * want
+        assert abs(mean - want) <= 0.02 * want
+        assert r["i_s_peak"].max() <= env.p["I_max"]
+    drive.close()
+    assert Envelope(md, vdc=2000.0).torque(omega) < 0.9 * env.torque(omega)
+
+
+def test_pulse_block_gives_zero_torque_and_the_drive_restarts(model, env):
+    """pulse_block (a Boolean input) for 0.5 s at 300 rad/s: status bit 1024, zero torque
+    and current; released, the torque is back within 0.1 s."""
+    blocked_bit = 1024
+    drive = torque_mode(model, 300.0, 1000.0)
+    drive.record(0.2)
+    vr = drive.vr["pulse_block"]
+    drive.fmu.setBoolean([vr], [True])
+    r = drive.record(0.5)
+    assert np.all(r["status"] & blocked_bit)
+    assert np.all(r["T_e_avg"][1:] == 0.0)
+    drive.fmu.setBoolean([vr], [False])
+    r = drive.record(0.2)
+    drive.close()
+    back = r["t"][np.abs(r["T_e_avg"] - 1000.0) < 0.02 * env.p["T_max"]]
+    assert back.size and back[0] < 0.1
+    assert r["i_s_peak"].max() <= env.p["I_max"]

@@ -43,11 +43,37 @@ fn shipped(name: &str, stop: Option<f64>, interval: f64, variables: &[String], o
     sys.run(name, out, &AtomicBool::new(false)).unwrap();
 }
 
-/// A MotorCar parameter's declared default.
-fn car_parameter(name: &str) -> f64 {
-    let md = cosim::fmu::read_model_description(&fmus().1).unwrap();
+/// A variable's declared start value in an FMU.
+fn start_value(fmu: &Path, name: &str) -> f64 {
+    let md = cosim::fmu::read_model_description(fmu).unwrap();
     let v = md.variable(name).unwrap_or_else(|| panic!("no {name}"));
     v.start.as_deref().unwrap().parse().unwrap()
+}
+
+/// A MotorCar parameter's declared default.
+fn car_parameter(name: &str) -> f64 {
+    start_value(&fmus().1, name)
+}
+
+/// A TractionMotor parameter's declared default.
+fn motor_parameter(name: &str) -> f64 {
+    start_value(&fmus().0, name)
+}
+
+/// Eq. (15): the running resistance of a car of `mass` kg at `v` m/s, N (the resistance test
+/// of `high_speed_run_follows_newton_with_the_envelope` checks MotorCar's `F_res` against it).
+fn resistance(v: f64, mass: f64) -> f64 {
+    let kmh = 3.6 * v;
+    (8.63 + 0.07295 * kmh + 0.00112 * kmh * kmh) * mass / 1000.0
+}
+
+/// Column `name` of a recording read by [`csv`].
+fn column(head: &[String], rows: &[Vec<f64>], name: &str) -> Vec<f64> {
+    let k = head
+        .iter()
+        .position(|h| h == name)
+        .unwrap_or_else(|| panic!("no {name}"));
+    rows.iter().map(|r| r[k]).collect()
 }
 
 /// The car's mass from its parameters (docs/formulation.md: body, two frames, four wheelsets,
@@ -468,13 +494,9 @@ fn high_speed_run_follows_newton_with_the_envelope() {
         let omega = v / r0 * i;
         2500.0f64.min(400e3 / omega.max(1e-9))
     };
-    let resistance = |v: f64| {
-        let kmh = 3.6 * v;
-        (8.63 + 0.07295 * kmh + 0.00112 * kmh * kmh) * mass / 1000.0
-    };
     let m = equivalent_mass();
     // Newton by RK4 at 1 ms, with the 45 ms magnetising at rest that the motors need.
-    let accel = |v: f64| (4.0 * torque(v) * i / r0 - resistance(v)) / m;
+    let accel = |v: f64| (4.0 * torque(v) * i / r0 - resistance(v, mass)) / m;
     let (mut t, mut v, dt) = (0.045, 0.0, 1e-3);
     let mut newton = Vec::new();
     for target in [100.0, 200.0, 300.0] {
@@ -499,6 +521,184 @@ fn high_speed_run_follows_newton_with_the_envelope() {
     }
     // The car's resistance is Eq. (15).
     for r in rows.iter().filter(|r| r[1] > 10.0) {
-        assert!((r[2] - resistance(r[1])).abs() < 1e-6 * resistance(r[1]));
+        assert!((r[2] - resistance(r[1], mass)).abs() < 1e-6 * resistance(r[1], mass));
     }
+}
+
+/// Status bits of TractionMotor (its `status` description).
+const MAGNETISING: i64 = 1;
+const BRAKE_FADE: i64 = 256;
+const BLOCKED: i64 = 1024;
+
+#[test]
+fn through_a_neutral_section_the_car_coasts_and_the_drives_restart_within_a_flying_start() {
+    let dir = tmp("neutral-section");
+    let mut vars = vec!["car.v".to_string(), "motor1.i_s_peak".to_string()];
+    for k in 1..=4 {
+        vars.push(format!("motor{k}.T_e_avg"));
+        vars.push(format!("motor{k}.status"));
+    }
+    shipped("neutral-section.toml", None, 1e-3, &vars, &dir);
+    let (head, rows) = csv(&dir.join("r.csv"));
+    let col = |name: &str| column(&head, &rows, name);
+    let (t, v, peak) = (col("time"), col("car.v"), col("motor1.i_s_peak"));
+    let (block, release) = (2.0, 4.0);
+    let i_max = motor_parameter("I_max");
+    assert!(peak.iter().all(|&i| i <= i_max), "a current above I_max");
+    let cruise: f64 = {
+        let w: Vec<f64> = (0..t.len())
+            .filter(|&j| t[j] > 1.0 && t[j] <= block)
+            .map(|j| col("motor1.T_e_avg")[j])
+            .collect();
+        w.iter().sum::<f64>() / w.len() as f64
+    };
+    assert!(cruise > 100.0, "cruise torque {cruise}");
+    for k in 1..=4 {
+        let (torque, status) = (
+            col(&format!("motor{k}.T_e_avg")),
+            col(&format!("motor{k}.status")),
+        );
+        for j in (0..t.len()).filter(|&j| t[j] > block + 1e-3 && t[j] <= release) {
+            assert_eq!(torque[j], 0.0, "motor{k} at {} s", t[j]);
+            assert!(status[j] as i64 & BLOCKED != 0, "motor{k} at {} s", t[j]);
+            assert_eq!(peak[j], 0.0, "current at {} s", t[j]);
+        }
+        // Released, the flying restart magnetises and the cruise torque is back within the
+        // flying-start time (35-46 ms from an unmagnetised start, README).
+        let back = (0..t.len())
+            .find(|&j| t[j] > release && torque[j] >= cruise)
+            .map(|j| t[j] - release)
+            .unwrap();
+        assert!(back < 0.05, "motor{k}: torque back after {back:.3} s");
+        assert!(
+            (0..t.len()).any(|j| t[j] > release && status[j] as i64 & MAGNETISING != 0),
+            "motor{k}: no flying restart"
+        );
+    }
+    // While blocked the car coasts on its running resistance alone: Newton by RK4.
+    let at = |x: f64| (0..t.len()).find(|&j| t[j] >= x - 1e-9).unwrap();
+    let (j0, j1) = (at(block + 0.01), at(release));
+    let (m, mass) = (equivalent_mass(), car_mass());
+    let accel = |v: f64| -resistance(v, mass) / m;
+    let mut u = v[j0];
+    let dt = 1e-3;
+    for _ in j0..j1 {
+        let k1 = accel(u);
+        let k2 = accel(u + 0.5 * dt * k1);
+        let k3 = accel(u + 0.5 * dt * k2);
+        let k4 = accel(u + dt * k3);
+        u += dt * (k1 + 2.0 * k2 + 2.0 * k3 + k4) / 6.0;
+    }
+    let (lost, newton) = (v[j0] - v[j1], v[j0] - u);
+    eprintln!(
+        "coasting {:.2} s: lost {lost:.4} m/s, Newton {newton:.4} m/s",
+        t[j1] - t[j0]
+    );
+    assert!(
+        (lost - newton).abs() < 0.02 * newton,
+        "lost {lost} m/s, Newton {newton} m/s"
+    );
+    // The speed PI, its integral held through the section, brings the car back to its
+    // reference (461.1 rad/s through r0 and the gear).
+    let reference = 461.1 * car_parameter("r0") * car_parameter("z_p") / car_parameter("z_g");
+    let end = *v.last().unwrap();
+    assert!(
+        (end - reference).abs() < 0.1 / 3.6,
+        "{end} m/s at the end, reference {reference}"
+    );
+}
+
+#[test]
+fn a_stop_from_20_kmh_hands_the_brake_over_without_drawing_power_or_rolling_back() {
+    let dir = tmp("stop-from-20");
+    let vars: Vec<String> = [
+        "car.v",
+        "motor1.omega_rotor",
+        "motor1.P_dc",
+        "motor1.T_ref",
+        "motor1.T_e_avg",
+        "motor1.T_brake_undelivered",
+        "motor1.status",
+    ]
+    .map(String::from)
+    .to_vec();
+    shipped("stop-from-20.toml", None, 1e-4, &vars, &dir);
+    let (head, rows) = csv(&dir.join("r.csv"));
+    let col = |name: &str| column(&head, &rows, name);
+    let (t, v, w) = (col("time"), col("car.v"), col("motor1.omega_rotor"));
+    let (p_dc, t_ref, t_e) = (
+        col("motor1.P_dc"),
+        col("motor1.T_ref"),
+        col("motor1.T_e_avg"),
+    );
+    let (undelivered, status) = (col("motor1.T_brake_undelivered"), col("motor1.status"));
+    let fade_start = motor_parameter("omega_fade_start");
+    assert!(
+        v.iter().all(|&x| x >= 0.0),
+        "rolled back to {} m/s",
+        v.iter().cloned().fold(f64::INFINITY, f64::min)
+    );
+    // The DC link never draws while the drive brakes: 20 ms means of P_dc over the windows
+    // with a braking torque reference (after the magnetising of the first 50 ms).
+    let n = 200;
+    let mut braking = 0;
+    for c in (0..t.len() / n).map(|b| b * n..(b + 1) * n) {
+        if t[c.start] > 0.05 && t_ref[c.clone()].iter().all(|&x| x < 0.0) {
+            let mean = p_dc[c.clone()].iter().sum::<f64>() / n as f64;
+            assert!(
+                mean <= 0.0,
+                "draws {mean:.0} W at {:.2} s, {:.2} rad/s",
+                t[c.start],
+                w[c.start]
+            );
+            braking += 1;
+        }
+    }
+    assert!(braking > 100, "{braking} windows of braking");
+    // Above the fade the demand is delivered in full, below it the rest is reported, and the
+    // flag says so.
+    for j in (0..t.len()).filter(|&j| t[j] > 0.05) {
+        let fade = status[j] as i64 & BRAKE_FADE != 0;
+        if w[j] > fade_start * 1.01 {
+            assert!(
+                !fade && undelivered[j] == 0.0,
+                "at {:.4} s, {:.2} rad/s",
+                t[j],
+                w[j]
+            );
+        }
+        if fade {
+            assert!(undelivered[j] > 0.0, "at {:.4} s", t[j]);
+        }
+    }
+    // Once the electric brake has faded out (no braking reference for the last 4 s), the car
+    // coasts on its running resistance: Newton, with the drives' mean torque (zero).
+    let j0 = (0..t.len())
+        .find(|&j| t[j] >= t[t.len() - 1] - 4.0)
+        .unwrap();
+    assert!(
+        t_ref[j0..].iter().all(|&x| x == 0.0),
+        "still braking electrically"
+    );
+    assert!(
+        undelivered[j0..].iter().all(|&x| x > 0.0),
+        "the friction brake's share not reported"
+    );
+    let (m, mass) = (equivalent_mass(), car_mass());
+    let mean_torque = t_e[j0..].iter().sum::<f64>() / (t.len() - j0) as f64;
+    let drive =
+        4.0 * mean_torque * car_parameter("z_g") / car_parameter("z_p") / car_parameter("r0");
+    let force = |u: f64| drive - resistance(u, mass);
+    let mut u = v[j0];
+    for j in j0..t.len() - 1 {
+        u += (t[j + 1] - t[j]) * force(u) / m;
+    }
+    let (lost, newton) = (v[j0] - v[t.len() - 1], v[j0] - u);
+    eprintln!(
+        "coasting: lost {lost:.5} m/s, Newton {newton:.5} m/s, mean torque {mean_torque:.2} N.m"
+    );
+    assert!(
+        (lost - newton).abs() < 0.05 * newton,
+        "lost {lost} m/s, Newton {newton} m/s"
+    );
 }
