@@ -111,49 +111,135 @@ pub fn welch(x: &[f64], dt: f64, seg: usize) -> (f64, Vec<f64>) {
     (1.0 / (seg as f64 * dt), amps)
 }
 
+/// The Welch spectrum of 1 s segments (1 Hz bins) of `x` around a line at `f`: the bins
+/// within ±`tol` Hz of `f`, and the ±`tol` windows tiling `f` ± 15 % (at least
+/// ± [`MIN_AROUND`]) outside ±2·`tol`, where the noise around it is read.
+struct Around {
+    amps: Vec<f64>,
+    at: std::ops::RangeInclusive<usize>,
+    windows: Vec<std::ops::RangeInclusive<usize>>,
+}
+
+impl Around {
+    /// Or why there is none: a window `f` ± `tol` that is not within the spectrum (0 to the
+    /// Nyquist frequency), or no neighbourhood window that fits (`f` below about
+    /// 10·(2·`tol` + 1 Hz)).
+    fn new(x: &[f64], dt: f64, f: f64, tol: f64) -> Result<Around, String> {
+        let around_span = (0.15 * f).max(MIN_AROUND);
+        let (df, amps) = welch(x, dt, (1.0 / dt).round() as usize);
+        let nyquist = df * (amps.len() - 1) as f64;
+        let inside = |c: f64| c - tol >= 0.0 && c + tol <= nyquist;
+        if !inside(f) {
+            return Err(format!(
+                "{f} ± {tol} Hz is not within the spectrum (0 … {nyquist} Hz)"
+            ));
+        }
+        let bins = |c: f64| {
+            let lo = ((c - tol) / df).ceil().max(0.0) as usize;
+            let hi = (((c + tol) / df).floor() as usize).min(amps.len() - 1);
+            lo..=hi.max(lo)
+        };
+        let step = 2.0 * tol + df;
+        let mut windows = Vec::new();
+        let mut k = 2.0;
+        while k * step + tol <= around_span {
+            for c in [f - k * step, f + k * step] {
+                if inside(c) {
+                    windows.push(bins(c));
+                }
+            }
+            k += 1.0;
+        }
+        if windows.is_empty() {
+            return Err(format!(
+                "no ±{tol} Hz window for the noise around {f} Hz fits within ±{around_span:.1} Hz of it (too low a frequency)"
+            ));
+        }
+        Ok(Around {
+            at: bins(f),
+            amps,
+            windows,
+        })
+    }
+
+    fn largest(&self, bins: &std::ops::RangeInclusive<usize>) -> f64 {
+        self.amps[bins.clone()].iter().cloned().fold(0.0, f64::max)
+    }
+}
+
 /// A spectral line at `f` and how far it stands above its neighbourhood, as a detector
 /// that noise alone cannot pass: on the Welch spectrum of 1 s segments (1 Hz bins, averaged
 /// so that the noise floor is steady), the largest amplitude within ±`tol` Hz of `f`, and
 /// its ratio to the median of the same statistic (the largest in a ±`tol` window) on the
-/// windows tiling `f` ± 15 % (at least ± [`MIN_AROUND`]) outside ±2·`tol`. Noise of any level gives a ratio of about 1;
-/// a line gives its amplitude over the floor. Returns (amplitude, ratio), or why there is
-/// none: a window `f` ± `tol` that is not within the spectrum (0 to the Nyquist
-/// frequency), or no neighbourhood window that fits (`f` below about 10·(2·`tol` + 1 Hz)).
+/// windows tiling `f` ± 15 % (at least ± [`MIN_AROUND`]) outside ±2·`tol`. Noise of any
+/// level gives a ratio of about 1; a line gives its amplitude over the floor, which depends
+/// on the noise: a recording's aliased switching noise, and so its rate, moves it (for a
+/// line's size, [`line_amplitude()`]). Returns (amplitude, ratio), or why there is none
+/// (see [`Around::new`]).
 pub fn line(x: &[f64], dt: f64, f: f64, tol: f64) -> Result<(f64, f64), String> {
-    let around_span = (0.15 * f).max(MIN_AROUND);
-    let (df, amps) = welch(x, dt, (1.0 / dt).round() as usize);
-    let nyquist = df * (amps.len() - 1) as f64;
-    let inside = |c: f64| c - tol >= 0.0 && c + tol <= nyquist;
-    if !inside(f) {
-        return Err(format!(
-            "{f} ± {tol} Hz is not within the spectrum (0 … {nyquist} Hz)"
-        ));
-    }
-    let largest = |c: f64| {
-        let lo = ((c - tol) / df).ceil().max(0.0) as usize;
-        let hi = (((c + tol) / df).floor() as usize).min(amps.len() - 1);
-        amps[lo..=hi.max(lo)].iter().cloned().fold(0.0, f64::max)
-    };
-    let step = 2.0 * tol + df;
-    let mut around = Vec::new();
-    let mut k = 2.0;
-    while k * step + tol <= around_span {
-        for c in [f - k * step, f + k * step] {
-            if inside(c) {
-                around.push(largest(c));
-            }
-        }
-        k += 1.0;
-    }
-    if around.is_empty() {
-        return Err(format!(
-            "no ±{tol} Hz window for the noise around {f} Hz fits within ±{around_span:.1} Hz of it (too low a frequency)"
-        ));
-    }
+    let s = Around::new(x, dt, f, tol)?;
+    let mut around: Vec<f64> = s.windows.iter().map(|w| s.largest(w)).collect();
     around.sort_by(f64::total_cmp);
     let floor = around[around.len() / 2];
-    let top = largest(f);
+    let top = s.largest(&s.at);
     Ok((top, top / floor.max(f64::MIN_POSITIVE)))
+}
+
+/// The power of one sinusoid summed over the bins of a Hann-windowed spectrum, in units of
+/// its on-bin power (the window's equivalent noise bandwidth, bins): N Σw² / (Σw)² =
+/// N (3N/8) / (N/2)² = 1.5.
+const HANN_BINS: f64 = 1.5;
+
+/// The amplitude of a sinusoid at `f` (within ±`tol` Hz, `tol` ≥ 2 bins so that the Hann
+/// window's main lobe is inside), whatever the noise under it: on the Welch spectrum of
+/// 1 s segments, the power in the bins within ±`tol` Hz of `f`, less the noise's share of
+/// them (the median power of a bin of the windows around, as [`line()`] reads them), over
+/// the [`HANN_BINS`] a sinusoid's power spreads over. A noise floor raised by aliasing (a
+/// lower recording rate) is subtracted, not added, so the value does not depend on the
+/// recording rate; noise alone reads its fluctuation, about one bin's amplitude. Or why there is none (as [`line()`]).
+pub fn line_amplitude(x: &[f64], dt: f64, f: f64, tol: f64) -> Result<f64, String> {
+    let s = Around::new(x, dt, f, tol)?;
+    let mut noise: Vec<f64> = s
+        .windows
+        .iter()
+        .flat_map(|w| s.amps[w.clone()].iter().map(|a| a * a))
+        .collect();
+    noise.sort_by(f64::total_cmp);
+    let per_bin = noise[noise.len() / 2];
+    let bins = s.at.clone().count() as f64;
+    let power: f64 = s.amps[s.at.clone()].iter().map(|a| a * a).sum();
+    Ok(((power - bins * per_bin).max(0.0) / HANN_BINS).sqrt())
+}
+
+/// The amplitude of a sinusoid at `f` that stands far above the noise (a supply frequency),
+/// as [`line_amplitude()`] reads it but with nothing subtracted: the power within ±`tol` Hz
+/// of `f` (`tol` ≥ 2 bins) of the Welch spectrum of 1 s segments, over [`HANN_BINS`].
+pub fn band_amplitude(x: &[f64], dt: f64, f: f64, tol: f64) -> f64 {
+    let (df, amps) = welch(x, dt, (1.0 / dt).round() as usize);
+    let power: f64 = amps
+        .iter()
+        .enumerate()
+        .filter(|&(k, _)| (k as f64 * df - f).abs() <= tol)
+        .map(|(_, a)| a * a)
+        .sum();
+    (power / HANN_BINS).sqrt()
+}
+
+/// The `order`-th harmonic of a supply whose frequency f₁ is the dominant one in
+/// [`lo`, `hi`] Hz: its amplitude at `order`·f₁ by [`line_amplitude()`] and the
+/// fundamental's by [`band_amplitude()`], both within ±`tol` Hz; (harmonic, fundamental).
+pub fn harmonic(
+    x: &[f64],
+    dt: f64,
+    order: f64,
+    (lo, hi): (f64, f64),
+    tol: f64,
+) -> Result<(f64, f64), String> {
+    let f1 = dominant_frequency(x, dt, lo, hi, 0.05);
+    Ok((
+        line_amplitude(x, dt, order * f1, tol)?,
+        band_amplitude(x, dt, f1, tol),
+    ))
 }
 
 /// The least half width of the neighbourhood [`line()`] reads the noise in, Hz: a line at
@@ -265,6 +351,56 @@ mod tests {
         // Near it, the neighbourhood keeps to the spectrum.
         let (a, r) = line(&with(&[(1.0, 2400.0)], 9), dt, 2400.0, 2.0).unwrap();
         assert!((a - 1.0).abs() < 0.1 && r > 10.0, "{a} {r}");
+    }
+
+    #[test]
+    fn a_harmonic_reads_the_same_amplitude_at_any_recording_rate() {
+        // A 100 A supply at 48.73 Hz (between bins) with a 2.0 A 5th and a 1.2 A 7th
+        // harmonic, over white noise of 10 A sampled at 40 kHz; recorded by keeping every
+        // 8th, 4th or 2nd sample (5, 10, 20 kHz), as a recorder samples the current: the
+        // noise above each Nyquist frequency folds into the band, so its density rises as
+        // the rate falls, 4× from 20 to 5 kHz.
+        let (f1, rate, seconds) = (48.73, 40_000.0, 10.0);
+        let n = (rate * seconds) as usize;
+        let tones = [(100.0, f1), (2.0, 5.0 * f1), (1.2, 7.0 * f1)];
+        let fine: Vec<f64> = signal(&tones, 1.0 / rate, n)
+            .iter()
+            .zip(noise(n, 11))
+            .map(|(a, b)| a + 10.0 * b)
+            .collect();
+        let mut ratios = Vec::new();
+        for keep in [8, 4, 2] {
+            let dt = keep as f64 / rate;
+            let x: Vec<f64> = fine.iter().step_by(keep).copied().collect();
+            for (order, want) in [(5.0, 2.0), (7.0, 1.2)] {
+                let (a, a1) = harmonic(&x, dt, order, (45.0, 52.0), 2.0).unwrap();
+                let khz = rate / keep as f64 / 1e3;
+                assert!(
+                    (a / want - 1.0).abs() < 0.03,
+                    "{order}th at {khz} kHz: {a} A"
+                );
+                assert!((a1 / 100.0 - 1.0).abs() < 0.002, "{a1} A at {khz} kHz");
+                // Of a 100 A fundamental, `want` A is `want` %.
+                let pct = 100.0 * a / a1;
+                assert!((pct - want).abs() < 0.06, "{pct} % at {khz} kHz");
+            }
+            ratios.push(peak_ratio(&x, dt, 5.0 * f1, 1.0));
+            // Noise alone reads about its fluctuation, not its level: within the amplitude
+            // of one bin of its Welch spectrum, 10 A · √(6/N) for N samples a segment
+            // (`welch_reads_a_tone_and_the_white_noise_floor`).
+            let quiet: Vec<f64> = noise(x.len(), 12 + keep as u64)
+                .iter()
+                .map(|v| 10.0 * v)
+                .collect();
+            let a = line_amplitude(&quiet, dt, 5.0 * f1, 2.0).unwrap();
+            let bin = 10.0 * (6.0 * dt).sqrt();
+            assert!(
+                a < 1.5 * bin,
+                "noise alone at {keep}: {a} A against {bin} A"
+            );
+        }
+        // The ratio over the noise around does depend on the rate: about √2 per doubling.
+        assert!(ratios[2] > 1.6 * ratios[0], "{ratios:?}");
     }
 
     #[test]

@@ -32,7 +32,7 @@ impl Table {
                 ));
             }
             for (c, x) in cols.iter_mut().zip(row) {
-                c.push(x.parse().map_err(|_| format!("'{x}' is not a number"))?);
+                c.push(number(x).ok_or_else(|| format!("'{x}' is not a number"))?);
             }
             Ok(())
         })?;
@@ -63,6 +63,16 @@ impl Table {
             .get(name)
             .map(Vec::as_slice)
             .ok_or_else(|| Error::Data(format!("{}: no column '{name}'", self.path)))
+    }
+}
+
+/// A recorded value: a Real ("3.5", "1e-3"), an Integer ("3") or a Boolean ("true",
+/// "false", read as 1 and 0), as the master writes each type's column.
+fn number(x: &str) -> Option<f64> {
+    match x {
+        "true" => Some(1.0),
+        "false" => Some(0.0),
+        _ => x.parse().ok(),
     }
 }
 
@@ -132,4 +142,28 @@ pub fn parameters(dir: &Path) -> Result<BTreeMap<String, f64>> {
         }
     })?;
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_recording_reads_real_integer_and_boolean_columns() {
+        let path = std::env::temp_dir().join(format!("paper-recording-{}.csv", std::process::id()));
+        std::fs::write(
+            &path,
+            "\"time\",\"m.T_e\",\"m.status\",\"car.mesh_reversal\"\n0.0,1.5,3,false\n0.001,-2e-3,0,true\n0.002,4.0,3.0,0\n",
+        )
+        .unwrap();
+        let t = Table::read(&path).unwrap();
+        assert_eq!(t.col("m.T_e").unwrap(), [1.5, -2e-3, 4.0]);
+        assert_eq!(t.col("m.status").unwrap(), [3.0, 0.0, 3.0]);
+        assert_eq!(t.col("car.mesh_reversal").unwrap(), [0.0, 1.0, 0.0]);
+        assert!((t.step().unwrap() - 1e-3).abs() < 1e-15);
+        std::fs::write(&path, "\"time\",\"m.x\"\n0.0,yes\n").unwrap();
+        let e = Table::read(&path).err().unwrap().to_string();
+        assert!(e.contains(":2: 'yes' is not a number"), "{e}");
+        std::fs::remove_file(&path).unwrap();
+    }
 }

@@ -5,7 +5,9 @@
 //! A phase the run does not have leaves its rows "not in this run"; nothing else about the
 //! cycle is assumed.
 
-use crate::analysis::{crossing, dominant_frequency, mean, peak, peak_ratio, rms, window};
+use crate::analysis::{
+    crossing, dominant_frequency, harmonic, line, mean, peak, peak_ratio, rms, window,
+};
 use crate::error::{Error, Result};
 use crate::recording::{Table, parameters, phases};
 use serde::Deserialize;
@@ -14,7 +16,7 @@ use std::f64::consts::PI;
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
 
-/// The table shipped with the crate: the paper's 21 quantities and one comparison.
+/// The table shipped with the crate: the paper's quantities.
 pub const EXPECTED: &str = include_str!("../expected.toml");
 
 /// The data table of expected results.
@@ -22,8 +24,6 @@ pub const EXPECTED: &str = include_str!("../expected.toml");
 #[serde(deny_unknown_fields)]
 pub struct Expected {
     pub quantity: Vec<Quantity>,
-    #[serde(default)]
-    pub comparison: Vec<Comparison>,
 }
 
 /// One quantity the paper reports.
@@ -47,7 +47,25 @@ pub struct Quantity {
     pub reason: Option<String>,
     pub measure: Measure,
     pub window: Window,
+    /// The paper's comparison with another row: this value must also come out above that
+    /// row's.
+    #[serde(default)]
+    pub above: Option<Above>,
 }
+
+/// A row whose value the paper places above another's (braking currents above traction's).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Above {
+    /// The other row's name.
+    pub quantity: String,
+    /// By how much: the value must exceed the other's by this fraction of it.
+    pub margin: f64,
+}
+
+/// What a reason says of a row whose paper effect the model does not give: such a row is
+/// never within (a run that gives "within" refuses the table as out of date).
+const NOT_REPRODUCED: &str = "not reproduced";
 
 /// What our value rests on.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
@@ -90,6 +108,12 @@ pub enum Measure {
     Peak3 {
         signal: String,
     },
+    /// The fall of a three-phase set's RMS over the window: over its first `seconds` less
+    /// over its last `seconds`.
+    Rms3Fall {
+        signal: String,
+        seconds: f64,
+    },
     Frequency {
         signal: String,
         lo: f64,
@@ -102,20 +126,23 @@ pub enum Measure {
         signal: String,
         level: f64,
     },
+    /// A line's ratio over the noise around it, at `teeth` times the rotation frequency of
+    /// `rotation_of`.
     Line {
         signal: String,
         tolerance: f64,
         /// A tooth count, named as `instance.parameter` of `parameters.csv`.
-        #[serde(default)]
-        teeth: Option<String>,
-        #[serde(default)]
-        rotation_of: Option<String>,
-        #[serde(default)]
-        order: Option<f64>,
-        #[serde(default)]
-        lo: Option<f64>,
-        #[serde(default)]
-        hi: Option<f64>,
+        teeth: String,
+        rotation_of: String,
+    },
+    /// A harmonic's amplitude, % of the fundamental (the dominant frequency in [lo, hi]),
+    /// at `order` times it, within ±`tolerance` Hz.
+    Harmonic {
+        signal: String,
+        order: f64,
+        lo: f64,
+        hi: f64,
+        tolerance: f64,
     },
 }
 
@@ -132,22 +159,9 @@ pub struct Window {
     pub before_end: Option<f64>,
 }
 
-/// Two rows of which the first must come out above the second, for each pair.
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Comparison {
-    pub name: String,
-    pub paper: String,
-    pub basis: Basis,
-    pub above: Vec<[String; 2]>,
-    /// How far above: the first value must exceed the second by this fraction of it.
-    #[serde(default)]
-    pub margin: f64,
-}
-
 impl Expected {
     /// Reads and checks a table: bands ordered, windows that name a length or an end, and
-    /// comparisons of rows that exist.
+    /// comparisons with other rows that exist.
     pub fn parse(text: &str) -> std::result::Result<Expected, String> {
         let e: Expected = toml::from_str(text).map_err(|e| e.to_string())?;
         for q in &e.quantity {
@@ -192,11 +206,15 @@ impl Expected {
                 ));
             }
         }
-        for c in &e.comparison {
-            for name in c.above.iter().flatten() {
-                if !e.quantity.iter().any(|q| &q.name == name) {
-                    return Err(format!("comparison '{}': no quantity '{name}'", c.name));
-                }
+        for q in &e.quantity {
+            if let Some(above) = &q.above
+                && (above.quantity == q.name
+                    || !e.quantity.iter().any(|o| o.name == above.quantity))
+            {
+                return Err(format!(
+                    "'{}': above '{}', which is no other quantity",
+                    q.name, above.quantity
+                ));
             }
         }
         Ok(e)
@@ -267,90 +285,170 @@ impl Run {
         )))
     }
 
-    fn measure(&self, m: &Measure, (a, b): (f64, f64), phase_start: f64) -> Result<f64> {
-        Ok(match m {
-            Measure::Mean { signal } => mean(self.samples(signal, a, b)?.1),
+    /// The RMS of the three phases `signal_a`, `_b`, `_c` within `[a, b)`: per phase,
+    /// sqrt((a² + b² + c²)/3), exact for a balanced set whatever the window length.
+    fn rms3(&self, signal: &str, a: f64, b: f64) -> Result<f64> {
+        let [x, y, z] = self.three(signal, a, b)?;
+        Ok(((rms(x).powi(2) + rms(y).powi(2) + rms(z).powi(2)) / 3.0).sqrt())
+    }
+
+    /// The value of `m` over the window `[a, b)` of a phase that starts at `phase_start`,
+    /// with what the table's cell adds to it; or why this run cannot give it.
+    fn measure(&self, m: &Measure, (a, b): (f64, f64), phase_start: f64) -> Result<Measured> {
+        let value = |v: f64| Ok(Ok((v, None)));
+        match m {
+            Measure::Mean { signal } => value(mean(self.samples(signal, a, b)?.1)),
             Measure::HalfRange { signal } => {
                 let x = self.samples(signal, a, b)?.1;
                 let (lo, hi) = x
                     .iter()
                     .fold((f64::MAX, f64::MIN), |(l, h), &v| (l.min(v), h.max(v)));
-                (hi - lo) / 2.0
+                value((hi - lo) / 2.0)
             }
-            Measure::Rms3 { signal } => {
-                let [x, y, z] = self.three(signal, a, b)?;
-                // Per phase, sqrt((a² + b² + c²)/3): exact for a balanced set whatever the
-                // window length.
-                ((rms(x).powi(2) + rms(y).powi(2) + rms(z).powi(2)) / 3.0).sqrt()
-            }
+            Measure::Rms3 { signal } => value(self.rms3(signal, a, b)?),
             Measure::Peak3 { signal } => {
                 let [x, y, z] = self.three(signal, a, b)?;
-                peak(x).max(peak(y)).max(peak(z))
+                value(peak(x).max(peak(y)).max(peak(z)))
             }
-            Measure::Frequency { signal, lo, hi } => dominant_frequency(
+            Measure::Rms3Fall { signal, seconds } => {
+                let (first, last) = (
+                    self.rms3(signal, a, a + seconds)?,
+                    self.rms3(signal, b - seconds, b)?,
+                );
+                Ok(Ok((
+                    first - last,
+                    Some(format!(
+                        "{first:.1} A over {:.1}–{:.1} s, {last:.1} A over {:.1}–{:.1} s of the phase",
+                        a - phase_start,
+                        a + seconds - phase_start,
+                        b - seconds - phase_start,
+                        b - phase_start
+                    )),
+                )))
+            }
+            Measure::Frequency { signal, lo, hi } => value(dominant_frequency(
                 self.samples(signal, a, b)?.1,
                 self.step(signal)?,
                 *lo,
                 *hi,
                 0.05,
-            ),
-            Measure::Rotation { signal } => mean(self.samples(signal, a, b)?.1) / (2.0 * PI),
+            )),
+            Measure::Rotation { signal } => value(mean(self.samples(signal, a, b)?.1) / (2.0 * PI)),
             Measure::Crossing { signal, level } => {
                 // From the window's start on: the level may be reached as the phase ends.
                 let (t, x) = self.samples(signal, a, f64::INFINITY)?;
-                crossing(t, x, *level, true).map_or(f64::NAN, |tc| tc - phase_start)
+                value(crossing(t, x, *level, true).map_or(f64::NAN, |tc| tc - phase_start))
             }
             Measure::Line {
                 signal,
                 tolerance,
                 teeth,
                 rotation_of,
+            } => {
+                let params = match &self.parameters {
+                    Ok(p) => p,
+                    Err(e) => return Ok(Err(e.clone())),
+                };
+                let z = params
+                    .get(teeth)
+                    .ok_or_else(|| Error::Data(format!("parameters.csv has no '{teeth}'")))?;
+                let f = z * mean(self.samples(rotation_of, a, b)?.1) / (2.0 * PI);
+                let x = self.samples(signal, a, b)?.1;
+                Ok(line(x, self.step(signal)?, f, *tolerance).map(|(_, ratio)| (ratio, None)))
+            }
+            Measure::Harmonic {
+                signal,
                 order,
                 lo,
                 hi,
+                tolerance,
             } => {
                 let x = self.samples(signal, a, b)?.1;
-                let dt = self.step(signal)?;
-                let f = match (teeth, rotation_of, order, lo, hi) {
-                    (Some(teeth), Some(rot), None, None, None) => {
-                        let params = self
-                            .parameters
-                            .as_ref()
-                            .map_err(|e| Error::Data(e.clone()))?;
-                        let z = params.get(teeth).ok_or_else(|| {
-                            Error::Data(format!("parameters.csv has no '{teeth}'"))
-                        })?;
-                        z * mean(self.samples(rot, a, b)?.1) / (2.0 * PI)
-                    }
-                    (None, None, Some(n), Some(lo), Some(hi)) => {
-                        n * dominant_frequency(x, dt, *lo, *hi, 0.05)
-                    }
-                    _ => {
-                        return Err(Error::Expected(format!(
-                            "a line of '{signal}' needs teeth and rotation_of, or order, lo and hi"
-                        )));
-                    }
-                };
-                peak_ratio(x, dt, f, *tolerance)
+                Ok(
+                    harmonic(x, self.step(signal)?, *order, (*lo, *hi), *tolerance).map(
+                        |(amp, fundamental)| {
+                            (
+                                100.0 * amp / fundamental,
+                                Some(format!(
+                                    "{amp:.2} A of {fundamental:.1} A, {:.1} dB",
+                                    20.0 * (amp / fundamental).log10()
+                                )),
+                            )
+                        },
+                    ),
+                )
             }
-        })
+        }
     }
 }
 
-/// One row of the report: `None` for a quantity whose phase the run does not have.
+/// A row's value and what the table's cell adds to it, or why the run cannot give it.
+type Measured = std::result::Result<(f64, Option<String>), String>;
+
+/// What the run gives for a row of the table.
+enum Outcome {
+    /// The run has no phase of the row's window.
+    Absent,
+    /// The run has the phase but cannot give the value: why.
+    Unmeasured(String),
+    Measured {
+        value: f64,
+        /// What the table's cell adds to the value.
+        detail: Option<String>,
+        within: bool,
+        /// Why a value inside its band is not within: the paper's comparison fails.
+        why_not: Option<String>,
+    },
+}
+
+/// One row of the report.
 struct Row<'a> {
     q: &'a Quantity,
-    value: Option<f64>,
-    /// Why a row of a phase the run has could not be measured (a run written before
-    /// `parameters.csv` existed has no tooth count).
-    unmeasured: Option<String>,
+    outcome: Outcome,
 }
 
 impl Row<'_> {
-    fn ok(&self) -> Option<bool> {
-        let [lo, hi] = self.q.band;
-        self.value.map(|v| v >= lo && v <= hi)
+    fn within(&self) -> Option<bool> {
+        match self.outcome {
+            Outcome::Measured { within, .. } => Some(within),
+            _ => None,
+        }
     }
+}
+
+/// Whether `value` of `q` is within: inside its band and, for a row the paper places above
+/// another, above `other` (that row's value) by the margin; and why not, when the
+/// comparison fails. A row whose reason says the paper's effect is [`NOT_REPRODUCED`] and
+/// that comes out within is refused: the table no longer says what the run shows.
+fn verdict(
+    q: &Quantity,
+    value: f64,
+    other: Option<f64>,
+) -> std::result::Result<(bool, Option<String>), String> {
+    let [lo, hi] = q.band;
+    let inside = value >= lo && value <= hi;
+    let why_not = match (&q.above, other) {
+        (Some(above), Some(o)) if value <= o + above.margin * o.abs() => Some(format!(
+            "{:+.1} % against {o:.1} {} ('{}'): the paper's effect needs more than {:+.0} %",
+            100.0 * (value - o) / o.abs(),
+            q.unit,
+            above.quantity,
+            100.0 * above.margin
+        )),
+        _ => None,
+    };
+    let within = inside && why_not.is_none();
+    if within
+        && q.reason
+            .as_deref()
+            .is_some_and(|r| r.contains(NOT_REPRODUCED))
+    {
+        return Err(format!(
+            "'{}' is within ({value} {}) though its reason says the paper's effect is {NOT_REPRODUCED}: the table is out of date",
+            q.name, q.unit
+        ));
+    }
+    Ok((within, why_not))
 }
 
 fn band_text(q: &Quantity) -> String {
@@ -380,27 +478,43 @@ pub fn paper_cycle(dir: &Path, expected: &Expected, figures: &[PathBuf]) -> Resu
         parameters: parameters(dir).map_err(|e| e.to_string()),
         end,
     };
-    let mut rows = Vec::new();
+    // The values first, then the verdicts: a row may be compared with any other.
+    let mut measured = Vec::new();
     for q in &expected.quantity {
-        let needs_parameters = matches!(q.measure, Measure::Line { teeth: Some(_), .. });
-        let (value, unmeasured) = match (run.span(&q.window), &run.parameters) {
-            (Some(_), Err(e)) if needs_parameters => (None, Some(e.clone())),
-            (Some(span), _) => {
-                let start = span.0 - q.window.after;
-                let v = run
-                    .measure(&q.measure, span, start)
-                    .map_err(|e| Error::Data(format!("'{}': {e}", q.name)))?;
-                (Some(v), None)
-            }
-            (None, _) => (None, None),
+        let m = match run.span(&q.window) {
+            Some(span) => Some(
+                run.measure(&q.measure, span, span.0 - q.window.after)
+                    .map_err(|e| Error::Data(format!("'{}': {e}", q.name)))?,
+            ),
+            None => None,
         };
-        rows.push(Row {
-            q,
-            value,
-            unmeasured,
-        });
+        measured.push(m);
     }
-    let value_of = |name: &str| rows.iter().find(|r| r.q.name == name).and_then(|r| r.value);
+    let value_of = |name: &str| {
+        let k = expected.quantity.iter().position(|q| q.name == name)?;
+        measured[k].as_ref()?.as_ref().ok().map(|(v, _)| *v)
+    };
+    let mut rows = Vec::new();
+    for (q, m) in expected.quantity.iter().zip(&measured) {
+        let outcome = match (m, &q.above) {
+            (None, _) => Outcome::Absent,
+            (Some(Err(why)), _) => Outcome::Unmeasured(why.clone()),
+            (Some(Ok(_)), Some(above)) if value_of(&above.quantity).is_none() => {
+                Outcome::Unmeasured(format!("'{}' is not in this run", above.quantity))
+            }
+            (Some(Ok((value, detail))), above) => {
+                let other = above.as_ref().and_then(|a| value_of(&a.quantity));
+                let (within, why_not) = verdict(q, *value, other).map_err(Error::Expected)?;
+                Outcome::Measured {
+                    value: *value,
+                    detail: detail.clone(),
+                    within,
+                    why_not,
+                }
+            }
+        };
+        rows.push(Row { q, outcome });
+    }
 
     let mut md = String::new();
     let _ = writeln!(md, "# Paper cycle: results against the paper\n");
@@ -409,11 +523,11 @@ pub fn paper_cycle(dir: &Path, expected: &Expected, figures: &[PathBuf]) -> Resu
         .iter()
         .map(|(n, t)| format!("{n} at {t:.2} s"))
         .collect();
-    let measured: Vec<&Row> = rows.iter().filter(|r| r.value.is_some()).collect();
-    let within = measured.iter().filter(|r| r.ok() == Some(true)).count();
+    let measured: Vec<&Row> = rows.iter().filter(|r| r.within().is_some()).collect();
+    let within = measured.iter().filter(|r| r.within() == Some(true)).count();
     let count = |b: Basis| {
         let of: Vec<&&Row> = measured.iter().filter(|r| r.q.basis == b).collect();
-        let ok = of.iter().filter(|r| r.ok() == Some(true)).count();
+        let ok = of.iter().filter(|r| r.within() == Some(true)).count();
         (ok, of.len())
     };
     let _ = writeln!(
@@ -447,27 +561,54 @@ pub fn paper_cycle(dir: &Path, expected: &Expected, figures: &[PathBuf]) -> Resu
         md,
         "| quantity | paper | ours | band | within | basis |\n|---|---|---|---|---|---|"
     );
-    let parameter = |name: &str| match &run.parameters {
-        Ok(p) => p
-            .get(name)
-            .map_or(format!("{name} (not in parameters.csv)"), |x| {
-                format!("{name} = {}", fmi_core::error::show(*x))
-            }),
-        Err(_) => name.to_string(),
+    // A parameter of parameters.csv, or an input the phases set (a speed reference),
+    // recorded: its mean over the row's window.
+    let parameter = |name: &str, w: &Window| {
+        let given = run.parameters.as_ref().ok().and_then(|p| p.get(name));
+        let set = || {
+            let (a, b) = run.span(w)?;
+            let x = run.samples(name, a, b).ok()?.1;
+            (!x.is_empty()).then(|| mean(x))
+        };
+        match (given, &run.parameters) {
+            (Some(x), _) => format!("{name} = {}", fmi_core::error::show(*x)),
+            (None, _) if let Some(x) = set() => {
+                format!("{name} = {} in this window", fmi_core::error::show(x))
+            }
+            (None, Ok(_)) => format!("{name} (not in parameters.csv or the recordings)"),
+            (None, Err(_)) => name.to_string(),
+        }
     };
     for r in &rows {
-        let (ours, ok) = match (r.value, r.ok(), &r.unmeasured) {
-            (Some(v), Some(ok), _) => (
-                format!("{v:.1} {}", r.q.unit),
-                if ok { "yes" } else { "**no**" },
+        let (ours, ok) = match &r.outcome {
+            Outcome::Measured {
+                value,
+                detail,
+                within,
+                why_not,
+            } => (
+                format!(
+                    "{value:.1} {}{}",
+                    r.q.unit,
+                    detail.as_ref().map_or(String::new(), |d| format!(" ({d})"))
+                ),
+                match (within, why_not) {
+                    (true, _) => "yes".to_string(),
+                    (false, Some(why)) => format!("**no**: {why}"),
+                    (false, None) => "**no**".to_string(),
+                },
             ),
-            (_, _, Some(why)) => (format!("not measured: {why}"), "—"),
-            _ => (
+            Outcome::Unmeasured(why) => (format!("not measured: {why}"), "—".to_string()),
+            Outcome::Absent => (
                 format!("not in this run (no phase '{}')", r.q.window.phase),
-                "—",
+                "—".to_string(),
             ),
         };
-        let named: Vec<String> = r.q.parameters.iter().map(|p| parameter(p)).collect();
+        let named: Vec<String> =
+            r.q.parameters
+                .iter()
+                .map(|p| parameter(p, &r.q.window))
+                .collect();
         let basis = match (r.q.basis, &r.q.reason) {
             (Basis::Prediction, _) => "predicted".to_string(),
             (Basis::Calibrated, Some(why)) => format!(
@@ -489,29 +630,6 @@ pub fn paper_cycle(dir: &Path, expected: &Expected, figures: &[PathBuf]) -> Resu
             r.q.paper,
             r.q.figure,
             band_text(r.q)
-        );
-    }
-    for c in &expected.comparison {
-        let holds: Option<bool> = c
-            .above
-            .iter()
-            .map(|[a, b]| {
-                let (a, b) = (value_of(a)?, value_of(b)?);
-                Some(a > b + c.margin * b.abs())
-            })
-            .collect::<Option<Vec<bool>>>()
-            .map(|v| v.iter().all(|&x| x));
-        let (ours, ok) = match holds {
-            Some(true) => ("yes", "yes"),
-            Some(false) => ("no", "**no**"),
-            None => ("not in this run", "—"),
-        };
-        let _ = writeln!(
-            md,
-            "| {} | {} | {ours} | | {ok} | {} |",
-            c.name,
-            c.paper,
-            c.basis.text()
         );
     }
     let _ = writeln!(md, "\n### How the bands were read\n");
@@ -549,9 +667,8 @@ fn mesh_section(md: &mut String, run: &Run, expected: &Expected) -> Result<()> {
             Measure::Line {
                 signal,
                 tolerance,
-                teeth: Some(teeth),
-                rotation_of: Some(rot),
-                ..
+                teeth,
+                rotation_of: rot,
             } => Some((q, run.span(&q.window)?, signal, *tolerance, teeth, rot)),
             _ => None,
         })
@@ -665,7 +782,122 @@ fn grid_section(md: &mut String, run: &Run) -> Result<()> {
             "\nThe two differ by how far the model's own motor efficiency (last column: what its copper losses leave; it has no iron, friction or stray losses) is from the paper's η_M = {eta_m}, which Eq. (12) applies whatever the load. Where the model's efficiency is the lower, Eq. (12) underestimates the power drawn and overestimates the power fed back; at constant speed the motor delivers little power, its magnetising current's losses are a large share of it, and the auxiliary load S_aux cos φ_aux, the same in both, dominates the catenary power."
         );
     }
+    sign_section(md, run);
     Ok(())
+}
+
+/// Of the blocks of `block` samples of `p_m` and `p_dc` (their means), how many brake
+/// (P_M < 0) while the DC link draws (P_dc > 0), how many motor while it feeds back, and
+/// how many blocks there are.
+fn disagreements(p_m: &[f64], p_dc: &[f64], block: usize) -> (usize, usize, usize) {
+    let (mut drawn, mut fed, mut n) = (0, 0, 0);
+    for (m, d) in p_m.chunks_exact(block).zip(p_dc.chunks_exact(block)) {
+        let (m, d) = (mean(m), mean(d));
+        drawn += usize::from(m < 0.0 && d > 0.0);
+        fed += usize::from(d < 0.0 && m > 0.0);
+        n += 1;
+    }
+    (drawn, fed, n)
+}
+
+/// Where Eq. (12) on the sign of the mechanical power and on the sign of the power the DC
+/// link exchanges differ: the samples and 0.1 s means of each phase in which P_M and P_dc
+/// of motor 1 have opposite signs, and, for a braking phase, the speed below which the
+/// drive would draw while it brakes (its losses above the braking power).
+fn sign_section(md: &mut String, run: &Run) {
+    let (Ok((t, p_m)), Ok((_, p_dc)), Ok(dt)) = (
+        run.series("motor1.P_mech"),
+        run.series("motor1.P_dc"),
+        run.step("motor1.P_mech"),
+    ) else {
+        return;
+    };
+    let block = ((0.1 / dt).round() as usize).max(1);
+    let _ = writeln!(
+        md,
+        "\n### Where the two ways differ in sign\n\nEq. (12) has a line for power drawn and one for power fed back. Taken on the sign of the mechanical power P_M (as the paper writes it) and on the sign of the power the DC link exchanges, P_dc, the two differ only where P_M and P_dc of a motor have opposite signs: a drive that brakes while its DC link draws (below some speed its losses exceed the braking power), or one that motors while the field gives energy back. Motor 1, in the recorded samples ({:.1} ms apart, each the mean of one communication step) and in their 0.1 s means:\n\n| phase | samples: P_M < 0 < P_dc | samples: P_dc < 0 < P_M | 0.1 s means: P_M < 0 < P_dc | 0.1 s means: P_dc < 0 < P_M | P_dc: mean ± standard deviation |\n|---|---|---|---|---|---|",
+        dt * 1e3
+    );
+    let share =
+        |k: usize, n: usize| format!("{k} of {n} ({:.1} %)", 100.0 * k as f64 / n.max(1) as f64);
+    let (mut braking, mut agree, mut differ) = (Vec::new(), Vec::new(), Vec::new());
+    for (k, (name, start)) in run.phases.iter().enumerate() {
+        let end = run.phases.get(k + 1).map_or(run.end, |p| p.1);
+        let r = window(t, *start, end);
+        if r.is_empty() {
+            continue;
+        }
+        let (m, d) = (&p_m[r.clone()], &p_dc[r.clone()]);
+        let (drawn, fed, n) = disagreements(m, d, 1);
+        let (drawn_b, fed_b, n_b) = disagreements(m, d, block);
+        let spread = (d.iter().map(|x| (x - mean(d)).powi(2)).sum::<f64>() / d.len() as f64).sqrt();
+        let _ = writeln!(
+            md,
+            "| {name} | {} | {} | {} | {} | {:.0} ± {:.0} kW |",
+            share(drawn, n),
+            share(fed, n),
+            share(drawn_b, n_b),
+            share(fed_b, n_b),
+            mean(d) / 1e3,
+            spread / 1e3
+        );
+        if drawn_b + fed_b == 0 {
+            agree.push(name.clone());
+        } else {
+            differ.push(format!("{name} ({} of {n_b})", drawn_b + fed_b));
+        }
+        if mean(m) < 0.0 {
+            braking.push((name, r));
+        }
+    }
+    let names = |of: &[String]| match of {
+        [] => "none".to_string(),
+        _ => of.join(", "),
+    };
+    let _ = writeln!(
+        md,
+        "\nMost samples that disagree are the switching ripple of the field energy the machine exchanges with its DC link every DTC period (P_dc's spread, last column), which the DC link's capacitor averages. The 0.1 s means agree in sign throughout: {}; some differ in: {}. Where a phase's power is near zero (at constant speed the shaft carries only the running resistance) P_M and P_dc both hover about zero, and the two ways count those few kW on different lines of Eq. (12).",
+        names(&agree),
+        names(&differ)
+    );
+    let (Ok((_, torque)), Ok((_, omega)), Ok((_, v))) = (
+        run.series("motor1.T_e"),
+        run.series("motor1.omega_rotor"),
+        run.series("car.v"),
+    ) else {
+        return;
+    };
+    for (name, r) in braking {
+        let losses = mean(&p_dc[r.clone()]) - mean(&p_m[r.clone()]);
+        let t_brake = mean(&torque[r.clone()]);
+        let km_h_per_rad_s = 3.6 * mean(&v[r.clone()]) / mean(&omega[r.clone()]);
+        let below = losses / t_brake.abs();
+        let lowest = omega[r].iter().cloned().fold(f64::INFINITY, f64::min);
+        let verdict = if lowest > below {
+            "so no braking in this run draws from the line: the paper's cycle brakes only to its 60 rad/s reference"
+        } else {
+            "so this run brakes where the DC link draws"
+        };
+        // The drive's own guard against it (the brake fade), where the run has the parameter.
+        let fade = run
+            .parameters
+            .as_ref()
+            .ok()
+            .and_then(|p| p.get("motor1.omega_fade_start"))
+            .map_or(String::new(), |f| {
+                format!(
+                    " Below omega_fade_start = {f:.2} rad/s ({:.1} km/h) the drive fades its electric brake and applies a braking torque only where it feeds power back, handing the rest of the demand to the friction brake (`T_brake_undelivered`, status bit 256) instead of drawing (README, the drive at its edges).",
+                    f * km_h_per_rad_s
+                )
+            });
+        let _ = writeln!(
+            md,
+            "\nIn '{name}' the motor's losses are P_dc − P_M = {:.1} kW at a mean torque of {t_brake:.0} N·m, so a drive braking at that torque draws from its DC link below ω = {below:.1} rad/s ({:.1} km/h); the rotor's lowest speed in the phase is {lowest:.1} rad/s ({:.1} km/h), {verdict}.{fade}",
+            losses / 1e3,
+            below * km_h_per_rad_s,
+            lowest * km_h_per_rad_s
+        );
+    }
 }
 
 /// The rotor currents in rotor coordinates (`motor1.i_rr_a/b/c`, as Figs. 15–17 show
@@ -785,10 +1017,8 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_shipped_table_has_the_papers_21_quantities_and_says_what_each_rests_on() {
+    fn the_shipped_table_says_what_each_row_rests_on() {
         let e = Expected::parse(EXPECTED).unwrap();
-        assert_eq!(e.quantity.len(), 21);
-        assert_eq!(e.comparison.len(), 1);
         for b in Basis::ALL {
             assert!(e.quantity.iter().any(|q| q.basis == b), "no {b:?} row");
         }
@@ -802,8 +1032,18 @@ mod tests {
         fitted.sort();
         fitted.dedup();
         assert!(fitted.len() >= 6, "{fitted:?}");
+        // A row whose effect is not reproduced is judged on that effect, not on a band
+        // that holds the value without it.
+        for q in &e.quantity {
+            if q.reason
+                .as_deref()
+                .is_some_and(|r| r.contains(NOT_REPRODUCED))
+            {
+                assert!(q.above.is_some(), "{}: judged on its band alone", q.name);
+            }
+        }
         // Every band contains the paper's value: the first number it prints, or both ends
-        // of a range it prints ("71–73 A"); "visible" rows have none.
+        // of a range it prints ("71–73 A"); a statement without a number has none.
         for q in &e.quantity {
             let numbers: Vec<f64> = q
                 .paper
@@ -815,7 +1055,17 @@ mod tests {
             let range = q.paper.contains('–');
             let wanted: &[f64] = match numbers.len() {
                 0 => {
-                    assert_eq!(q.paper, "visible", "{}: no number in '{}'", q.name, q.paper);
+                    let statements = [
+                        "visible",
+                        "falls as the speed rises",
+                        "falls as the speed falls",
+                    ];
+                    assert!(
+                        statements.contains(&q.paper.as_str()),
+                        "{}: no number in '{}'",
+                        q.name,
+                        q.paper
+                    );
                     &[]
                 }
                 _ if range => &numbers[..2],
@@ -871,14 +1121,53 @@ mod tests {
         let named = "\"prediction\"\nparameters = [\"m.T_band\"]";
         let e = Expected::parse(&row("[0.0, 1.0]", good, named)).unwrap_err();
         assert!(e.contains("a prediction names no parameters"), "{e}");
-        let unknown = format!(
-            "{}[[comparison]]\nname = \"c\"\npaper = \"yes\"\nbasis = \"prediction\"\nabove = [[\"q\", \"nope\"]]\n",
-            row("[0.0, 1.0]", good, "\"prediction\"")
+        for other in ["nope", "q"] {
+            let above = format!(
+                "{}above = {{ quantity = \"{other}\", margin = 0.01 }}\n",
+                row("[0.0, 1.0]", good, "\"prediction\"")
+            );
+            let e = Expected::parse(&above).unwrap_err();
+            assert!(
+                e.contains(&format!("above '{other}', which is no other quantity")),
+                "{e}"
+            );
+        }
+    }
+
+    /// A construction row with the paper's comparison and a reason: its band, 196–216 A.
+    fn braking_row(reason: &str) -> Quantity {
+        let text = format!(
+            "[[quantity]]\nname = \"braking\"\npaper = \"p\"\nfigure = \"f\"\nunit = \"A\"\nband = [196.0, 216.0]\nreading = \"r\"\nbasis = \"construction\"\nparameters = [\"m.Lm\"]\nreason = \"{reason}\"\nmeasure = {{ kind = \"mean\", signal = \"x\" }}\nwindow = {{ phase = \"a\", after = 0.0, length = 1.0 }}\nabove = {{ quantity = \"traction\", margin = 0.01 }}\n[[quantity]]\nname = \"traction\"\npaper = \"p\"\nfigure = \"f\"\nunit = \"A\"\nband = [190.0, 210.0]\nreading = \"r\"\nbasis = \"prediction\"\nmeasure = {{ kind = \"mean\", signal = \"x\" }}\nwindow = {{ phase = \"a\", after = 0.0, length = 1.0 }}\n"
         );
+        Expected::parse(&text).unwrap().quantity.remove(0)
+    }
+
+    #[test]
+    fn a_row_is_within_only_inside_its_band_and_above_the_row_the_paper_puts_below_it() {
+        let q = braking_row("the same current");
+        // 200.9 A is inside 196–216 A, but 0.1 % above 200.7 A, not the 1 % the row asks.
+        let (within, why) = verdict(&q, 200.9, Some(200.7)).unwrap();
+        assert!(!within);
+        let why = why.unwrap();
         assert!(
-            Expected::parse(&unknown)
-                .unwrap_err()
-                .contains("no quantity 'nope'")
+            why.contains(&format!("{:+.1} %", 100.0 * 0.2 / 200.7)),
+            "{why}"
         );
+        assert!(why.contains("'traction'"), "{why}");
+        // 206 A against 200 A is 3 % above: within; outside the band it is not.
+        assert_eq!(verdict(&q, 206.0, Some(200.0)).unwrap(), (true, None));
+        assert_eq!(verdict(&q, 230.0, Some(200.0)).unwrap(), (false, None));
+    }
+
+    #[test]
+    fn a_within_whose_reason_says_not_reproduced_is_refused() {
+        let q = braking_row(
+            "the same torque gives the same current: the paper's gap is not reproduced",
+        );
+        // Not within: what the reason says.
+        assert!(!verdict(&q, 200.9, Some(200.7)).unwrap().0);
+        // Within: the table no longer says what the run shows.
+        let e = verdict(&q, 206.0, Some(200.0)).unwrap_err();
+        assert!(e.contains("'braking' is within (206 A) though its reason says the paper's effect is not reproduced"), "{e}");
     }
 }

@@ -140,6 +140,95 @@ fn report_of_a_run_that_ended_early_or_of_one_row_neither_hangs_nor_panics() {
 }
 
 #[test]
+fn the_reports_rows_verdicts_and_headline_follow_from_the_table() {
+    let dir = tmp("counts");
+    paper_cycle_run(&dir, 150.0, PAPER_PHASES);
+    // A car that reaches 99 km/h (27.5 m/s) at 29.3 s and a torque held at 2500 N·m: a
+    // predicted row and a construction row within, the rest not.
+    let cycle = std::fs::read_to_string(dir.join("cycle.csv")).unwrap();
+    let mut lines = cycle.lines();
+    let header = lines.next().unwrap();
+    let column = |name: &str| {
+        header
+            .split(',')
+            .position(|c| c == format!("\"{name}\""))
+            .unwrap()
+    };
+    let (v, torque) = (column("car.v"), column("motor1.T_e"));
+    let mut text = format!("{header}\n");
+    for line in lines {
+        let mut row: Vec<String> = line.split(',').map(String::from).collect();
+        let t: f64 = row[0].parse().unwrap();
+        row[v] = (27.5 / 29.3 * t).to_string();
+        row[torque] = "2500".into();
+        text += &(row.join(",") + "\n");
+    }
+    std::fs::write(dir.join("cycle.csv"), text).unwrap();
+    let (code, stderr) = paper_within(&["report", dir.to_str().unwrap()], 120);
+    assert_eq!(code, Some(0), "{stderr}");
+    let md = std::fs::read_to_string(dir.join("report.md")).unwrap();
+    let expected = paper::report::Expected::parse(paper::report::EXPECTED).unwrap();
+    // The results table: one row per quantity of the table, in its order.
+    let rows: Vec<Vec<&str>> = md
+        .lines()
+        .skip_while(|l| !l.starts_with("| quantity |"))
+        .skip(2)
+        .take_while(|l| l.starts_with('|'))
+        .map(|l| {
+            l.trim_start_matches("| ")
+                .trim_end_matches(" |")
+                .split(" | ")
+                .collect()
+        })
+        .collect();
+    assert_eq!(rows.len(), expected.quantity.len(), "{md}");
+    let first_number = |cell: &str| -> Option<f64> { cell.split(' ').next()?.parse().ok() };
+    let (mut measured, mut within, mut predicted, mut predicted_within) = (0, 0, 0, 0);
+    for (row, q) in rows.iter().zip(&expected.quantity) {
+        assert_eq!(row[0], q.name);
+        let (ours, ok) = (row[2], row[4]);
+        if ok == "—" {
+            assert!(ours.starts_with("not "), "{row:?}");
+            continue;
+        }
+        // The verdict from the band and the printed value (and the row the paper puts
+        // below it, for a comparison), computed here.
+        let v = first_number(ours).unwrap_or_else(|| panic!("no value in {row:?}"));
+        let [lo, hi] = q.band;
+        let above = q.above.as_ref().is_none_or(|a| {
+            let k = expected
+                .quantity
+                .iter()
+                .position(|o| o.name == a.quantity)
+                .unwrap();
+            let other = first_number(rows[k][2]).unwrap();
+            v > other + a.margin * other.abs()
+        });
+        let yes = lo <= v && v <= hi && above;
+        assert_eq!(ok == "yes", yes, "{row:?}");
+        assert!(yes || ok.starts_with("**no**"), "{row:?}");
+        measured += 1;
+        within += usize::from(yes);
+        if q.basis == paper::report::Basis::Prediction {
+            assert_eq!(row[5], "predicted");
+            predicted += 1;
+            predicted_within += usize::from(yes);
+        }
+    }
+    assert_eq!((predicted_within, within), (1, 2), "{md}");
+    let headline = format!(
+        "**{predicted_within} of the {predicted} predicted quantities are within their band.**"
+    );
+    assert!(md.contains(&headline), "{headline}\n{md}");
+    let all = format!("{within} of {measured} quantities within their band in all.");
+    assert!(md.contains(&all), "{all}\n{md}");
+    if measured < rows.len() {
+        let rest = format!("{} not in this run or not measured.", rows.len() - measured);
+        assert!(md.contains(&rest), "{rest}\n{md}");
+    }
+}
+
+#[test]
 fn a_cycle_with_other_phases_reports_their_rows_as_not_in_this_run() {
     let dir = tmp("other-phases");
     paper_cycle_run(&dir, 150.0, ["start", "traction", "coast", "stop"]);
