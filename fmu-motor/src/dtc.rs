@@ -191,7 +191,8 @@ pub mod event {
     pub const FIELD_WEAKENING: u16 = 32;
     /// The flux estimate stayed more than two bands below its reference for 2 ms.
     pub const FLUX_LOW: u16 = 64;
-    /// The rotor turns against the commanded direction.
+    /// The rotor turns against the commanded direction (faster than [`super::STANDSTILL`],
+    /// for longer than [`super::DIRECTION_TIME`]).
     pub const DIRECTION: u16 = 128;
     /// A braking demand was not applied in full below the fade speed (or at standstill).
     pub const BRAKE_FADE: u16 = 256;
@@ -202,6 +203,8 @@ pub mod event {
 
 /// Time with the torque far off before [`event::NOT_HELD`]: 20 ms.
 const NOT_HELD_TIME: f64 = 0.02;
+/// Time turning against the commanded direction before [`event::DIRECTION`]: 50 ms.
+pub const DIRECTION_TIME: f64 = 0.05;
 /// Time with the flux far below before [`event::FLUX_LOW`]: 2 ms.
 const FLUX_LOW_TIME: f64 = 0.002;
 /// Time with the flux far below before it is built up again from magnetising: 10 ms.
@@ -299,6 +302,8 @@ pub struct Dtc {
     pub off_samples: u64,
     /// Consecutive samples with the flux far below its reference.
     pub low_samples: u64,
+    /// Consecutive samples with the rotor turning against the commanded direction.
+    pub against_samples: u64,
     /// [`event`] flags since the model last cleared them.
     pub events: u16,
     /// The braking demand not applied at the last sample, N·m.
@@ -323,6 +328,7 @@ impl Default for Dtc {
             bias: 0.0,
             off_samples: 0,
             low_samples: 0,
+            against_samples: 0,
             events: 0,
             undelivered: 0.0,
         }
@@ -404,8 +410,16 @@ impl Dtc {
                 self.events |= event::VOLTAGE;
             }
         }
-        if direction * omega_m < 0.0 {
-            self.events |= event::DIRECTION;
+        // Turning against it faster than a standing rotor, for longer than a torsional swing
+        // of the drive train lasts (a 2500 N·m start swings the car's rotors to -0.15 rad/s
+        // for about 10 ms while the car moves forward).
+        if direction * omega_m < -STANDSTILL {
+            self.against_samples += 1;
+            if self.against_samples as f64 * p.ts > DIRECTION_TIME {
+                self.events |= event::DIRECTION;
+            }
+        } else {
+            self.against_samples = 0;
         }
         if env.psi < p.envelope.psi_nom {
             self.events |= event::FIELD_WEAKENING;

@@ -816,6 +816,7 @@ impl fmi_core::Model for TractionMotor {
         w.u64(d.samples);
         w.u64(d.off_samples);
         w.u64(d.low_samples);
+        w.u64(d.against_samples);
         w.f64(self.cfg.env_omega);
         w.i32(i32::from(st.status));
         w.bool(d.flux_up);
@@ -843,6 +844,7 @@ impl fmi_core::Model for TractionMotor {
         let samples = r.u64()?;
         let off_samples = r.u64()?;
         let low_samples = r.u64()?;
+        let against_samples = r.u64()?;
         let env_omega = r.f64()?;
         let status = r.i32()?;
         let flux_up = r.bool()?;
@@ -876,6 +878,7 @@ impl fmi_core::Model for TractionMotor {
             bias: f[8],
             off_samples,
             low_samples,
+            against_samples,
             events: 0,
             undelivered: f[10],
         };

@@ -7,6 +7,7 @@
 mod common;
 
 use common::{Motor, circuit_at_slip, default_machine, start_value};
+use fmu_motor::dtc::{DIRECTION_TIME, STANDSTILL};
 use fmu_motor::variables::{B, I, R};
 use std::sync::{Arc, Mutex};
 
@@ -223,27 +224,32 @@ fn a_stop_from_20_kmh_in_speed_control_ends_at_rest_without_rolling_back() {
 fn the_direction_bit_rises_exactly_when_rotor_and_command_disagree() {
     let t_max = start_value(R::T_max);
     // With `plugging`, a braking command runs through standstill into reverse: the bit is
-    // set in exactly the steps that end with the rotor turning backwards.
+    // set in exactly the steps that end with the rotor having turned backwards faster than a
+    // standing rotor for longer than DIRECTION_TIME (the status description's 0.05 rad/s and
+    // 50 ms; the DTC samples at Ts, so within a step of it).
     let mut m = Motor::new(
         &[(R::omega_m_start, 3.0), (R::J, 2.5)],
         &[(I::control_mode, 1)],
         &[(B::lumped_mechanics, true), (B::plugging, true)],
     );
     m.set(R::T_ref_in, -0.2 * t_max);
-    let (mut before, mut reversed) = (3.0, 0usize);
+    let (mut since, mut reversed) = (None, 0usize);
     m.run(0.5, |m| {
-        let w = m.get(R::omega_rotor);
+        let (w, t) = (m.get(R::omega_rotor), m.time());
         let bit = m.geti(I::status) & DIRECTION != 0;
-        if w < 0.0 {
-            reversed += 1;
-            assert!(
-                bit,
-                "rotor at {w} rad/s against a forward selector, bit clear"
-            );
-        } else if before > 0.0 {
-            assert!(!bit, "rotor at {w} rad/s forward, bit set");
+        if w < -STANDSTILL {
+            let from = *since.get_or_insert(t);
+            let against = t - from;
+            if against > DIRECTION_TIME + m.h {
+                reversed += 1;
+                assert!(bit, "{against:.4} s backwards at {w} rad/s, bit clear");
+            } else if against < DIRECTION_TIME - m.h {
+                assert!(!bit, "{against:.4} s backwards at {w} rad/s, bit set");
+            }
+        } else {
+            since = None;
+            assert!(!bit, "rotor at {w} rad/s, bit set");
         }
-        before = w;
     });
     assert!(reversed > 0, "never reversed");
     // Without it the same command stops at standstill: the bit never rises.
@@ -264,7 +270,7 @@ fn the_direction_bit_rises_exactly_when_rotor_and_command_disagree() {
         (true, 20.0, -0.3 * t_max, true),
     ] {
         let mut m = torque_mode(omega, torque, &[(B::reverse, selector)]);
-        settle(&mut m, 0.02);
+        settle(&mut m, 2.0 * DIRECTION_TIME);
         assert_eq!(
             m.geti(I::status) & DIRECTION != 0,
             disagree,
@@ -286,7 +292,7 @@ fn the_direction_bit_rises_exactly_when_rotor_and_command_disagree() {
         let mut m = Motor::new(&[], &[], &[]);
         m.set(R::omega_m, omega);
         m.set(R::omega_ref, omega_ref);
-        settle(&mut m, 0.02);
+        settle(&mut m, 2.0 * DIRECTION_TIME);
         assert_eq!(
             m.geti(I::status) & DIRECTION != 0,
             disagree,
