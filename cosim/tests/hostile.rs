@@ -421,20 +421,34 @@ fn peak_rss(args: &[&str]) -> (i32, u64) {
 
 #[test]
 fn an_fmu_that_logs_every_step_does_not_grow_the_master() {
-    // 100 000 steps with a 1 kB warning each: 100 MB if the master kept every message.
+    // 100 000 steps with a 1 kB warning each: 100 MB if the master kept every message. The
+    // bound is against the same run without the messages (the master's own size, about
+    // 40 MB, moves with the build and the machine).
     let dir = tmp("chatty");
     let fmu = mock_fmu(&dir);
-    let body = "parameters = { step_status = 1 }\n[simulation]\nstep = 1e-3\nstop_time = 100.0\n";
-    let p = single(&dir, &fmu, body);
+    let rss = |step_status: i32, out: &Path| {
+        let body = format!(
+            "parameters = {{ step_status = {step_status} }}\n[simulation]\nstep = 1e-3\nstop_time = 100.0\n"
+        );
+        let p = single(&dir, &fmu, &body);
+        let (status, rss) = peak_rss(&[
+            "simulate",
+            p.to_str().unwrap(),
+            "--output-dir",
+            out.to_str().unwrap(),
+        ]);
+        assert_eq!(status, 0);
+        rss
+    };
+    let quiet = rss(0, &dir.join("quiet"));
     let out = dir.join("out");
-    let (status, rss) = peak_rss(&[
-        "simulate",
-        p.to_str().unwrap(),
-        "--output-dir",
-        out.to_str().unwrap(),
-    ]);
-    assert_eq!(status, 0);
-    assert!(rss < 40 << 20, "peak RSS {} MB", rss >> 20);
+    let chatty = rss(1, &out);
+    assert!(
+        chatty < quiet + (16 << 20),
+        "peak RSS {} MB logging, {} MB quiet",
+        chatty >> 20,
+        quiet >> 20
+    );
     // Every message is in the log file.
     let log = std::fs::read_to_string(out.join(cosim::output::LOG)).unwrap();
     assert_eq!(log.lines().count(), 100_000);
