@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TractionMotor" guid="{10af05ec-c568-5b4d-458f-ee08ecbbfc24}" description="High-speed train traction motor: dq induction machine (Eqs. 4-7), two-level VSI (U0..U7, Eq. 8), direct torque control with speed PI (Eqs. 13-14), grid power (Eq. 12)" author="The traction-drive-fmu developers" version="0.1.0" copyright="Copyright (c) 2026 The traction-drive-fmu developers" license="MIT OR Apache-2.0 (LICENSE-MIT, LICENSE-APACHE); third-party licences in documentation/licenses/" generationTool="traction-drive-fmu fmi2 export layer 0.1.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TractionMotor" guid="{15be8dbc-bc70-922c-7d6e-4737e2b5565f}" description="High-speed train traction motor: dq induction machine (Eqs. 4-7), two-level VSI (U0..U7, Eq. 8), direct torque control with speed PI (Eqs. 13-14), grid power (Eq. 12)" author="The traction-drive-fmu developers" version="0.1.0" copyright="Copyright (c) 2026 The traction-drive-fmu developers" license="MIT OR Apache-2.0 (LICENSE-MIT, LICENSE-APACHE); third-party licences in documentation/licenses/" generationTool="traction-drive-fmu fmi2 export layer 0.1.0 (Rust)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TractionMotor" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -166,115 +166,118 @@
     <ScalarVariable name="cos_phi_aux" valueReference="32" description="Auxiliary inverter power factor of Eq. (12). [P] Table 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" max="1.0" start="0.87"/>
     </ScalarVariable>
-    <ScalarVariable name="omega_m" valueReference="33" description="Rotor mechanical angular velocity from the mechanics (vehicle FMU), rad/s, positive = forward; ignored with lumped_mechanics" causality="input" variability="continuous">
+    <ScalarVariable name="tau_grid" valueReference="33" description="Averaging time of the grid power P_grid, s: Eq. (12) is applied to P_mech and to P_mech + P_loss low-passed with this time constant (first order), as the DC link&apos;s capacitor and the line converter&apos;s power control average the switching ripple (in one 0.1 ms step the field energy the machine exchanges with its DC link moves P_dc by +-20-30 kW, more than its mean at light load, and Eq. (12)&apos;s two lines on each step&apos;s sign would bias the mean); 0 = each step&apos;s means. [E]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" displayUnit="ms" min="0.0" max="1.0" start="0.02"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_m" valueReference="34" description="Rotor mechanical angular velocity from the mechanics (vehicle FMU), rad/s, positive = forward; ignored with lumped_mechanics" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm" min="-2000.0" max="2000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="omega_ref" valueReference="34" description="Rotor speed reference of the speed PI, rad/s, positive = forward. Default [P] the paper&apos;s traction reference 153 rad/s (braking: 60 rad/s)" causality="input" variability="continuous">
+    <ScalarVariable name="omega_ref" valueReference="35" description="Rotor speed reference of the speed PI, rad/s, positive = forward. Default [P] the paper&apos;s traction reference 153 rad/s (braking: 60 rad/s)" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm" min="-2000.0" max="2000.0" start="153.0"/>
     </ScalarVariable>
-    <ScalarVariable name="T_ref_in" valueReference="35" description="Torque reference in torque-control mode (control_mode = 1), N.m, positive = motoring; limited to the envelope T_limit (a warning and status bit 2 say so)" causality="input" variability="continuous">
+    <ScalarVariable name="T_ref_in" valueReference="36" description="Torque reference in torque-control mode (control_mode = 1), N.m, positive = motoring; limited to the envelope T_limit (a warning and status bit 2 say so)" causality="input" variability="continuous">
       <Real unit="N.m" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="T_load" valueReference="36" description="Load torque T_m of Eq. (7) on the rotor, N.m, positive = braking the forward motion; lumped_mechanics only" causality="input" variability="continuous">
+    <ScalarVariable name="T_load" valueReference="37" description="Load torque T_m of Eq. (7) on the rotor, N.m, positive = braking the forward motion; lumped_mechanics only" causality="input" variability="continuous">
       <Real unit="N.m" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Vdc" valueReference="37" description="DC-link voltage of the two-level inverter, V, checked every step against its range: the vectors, field weakening, envelope and current guard follow it step by step; below Vdc_min the pulses are blocked. Default the rated 3000 V [S] CRH2 converter description (2600-3000 V)" causality="input" variability="continuous">
+    <ScalarVariable name="Vdc" valueReference="38" description="DC-link voltage of the two-level inverter, V, checked every step against its range: the vectors, field weakening, envelope and current guard follow it step by step; below Vdc_min the pulses are blocked. Default the rated 3000 V [S] CRH2 converter description (2600-3000 V)" causality="input" variability="continuous">
       <Real unit="V" displayUnit="kV" min="0.0" max="10000.0" start="3000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e" valueReference="38" description="Electromagnetic (air-gap) torque of the machine, Eq. (6), at the communication point, N.m, positive = motoring (accelerates forward rotation)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="T_e" valueReference="39" description="Electromagnetic (air-gap) torque of the machine, Eq. (6), at the communication point, N.m, positive = motoring (accelerates forward rotation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e_avg" valueReference="39" description="Electromagnetic torque averaged over the last communication step (impulse-preserving coupling), N.m, positive = motoring" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="T_e_avg" valueReference="40" description="Electromagnetic torque averaged over the last communication step (impulse-preserving coupling), N.m, positive = motoring" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="T_ref" valueReference="40" description="Torque reference of the DTC (speed PI output or T_ref_in, limited to the envelope; 0 while magnetising) at the last sample, N.m" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="T_ref" valueReference="41" description="Torque reference of the DTC (speed PI output or T_ref_in, limited to the envelope; 0 while magnetising) at the last sample, N.m" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="T_limit" valueReference="41" description="Torque limit of the envelope at the present rotor speed (both directions), N.m: min(T_max, P_max/|omega|, k_po x pull-out, current limit); the output &apos;limit&apos; says which" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="T_limit" valueReference="42" description="Torque limit of the envelope at the present rotor speed (both directions), N.m: min(T_max, P_max/|omega|, k_po x pull-out, current limit); the output &apos;limit&apos; says which" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="psi_ref_fw" valueReference="42" description="Stator flux reference in effect: psi_ref, or less above omega_fw (field weakening), Wb" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="psi_ref_fw" valueReference="43" description="Stator flux reference in effect: psi_ref, or less above omega_fw (field weakening), Wb" causality="output" variability="continuous" initial="calculated">
       <Real unit="Wb"/>
     </ScalarVariable>
-    <ScalarVariable name="i_s_peak" valueReference="43" description="Largest stator current over the last step, as the phase amplitude of the space vector sqrt(2/3)|i_s| at the DTC samples and the step end, A (compare with I_max)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="i_s_peak" valueReference="44" description="Largest stator current over the last step, as the phase amplitude of the space vector sqrt(2/3)|i_s| at the DTC samples and the step end, A (compare with I_max)" causality="output" variability="continuous" initial="calculated">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="T_est" valueReference="44" description="DTC torque estimate, Eq. (14), at the last sample, N.m" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="T_est" valueReference="45" description="DTC torque estimate, Eq. (14), at the last sample, N.m" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="psi_s" valueReference="45" description="Stator flux linkage magnitude of the machine, power-invariant alpha-beta, Wb" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="psi_s" valueReference="46" description="Stator flux linkage magnitude of the machine, power-invariant alpha-beta, Wb" causality="output" variability="continuous" initial="calculated">
       <Real unit="Wb"/>
     </ScalarVariable>
-    <ScalarVariable name="psi_s_est" valueReference="46" description="DTC stator flux estimate magnitude, Eq. (13), Wb" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="psi_s_est" valueReference="47" description="DTC stator flux estimate magnitude, Eq. (13), Wb" causality="output" variability="continuous" initial="calculated">
       <Real unit="Wb"/>
     </ScalarVariable>
-    <ScalarVariable name="psi_s_alpha" valueReference="47" description="Stator flux linkage, alpha component (stator frame, alpha = phase a axis), Wb" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="psi_s_alpha" valueReference="48" description="Stator flux linkage, alpha component (stator frame, alpha = phase a axis), Wb" causality="output" variability="continuous" initial="calculated">
       <Real unit="Wb"/>
     </ScalarVariable>
-    <ScalarVariable name="psi_s_beta" valueReference="48" description="Stator flux linkage, beta component, Wb" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="psi_s_beta" valueReference="49" description="Stator flux linkage, beta component, Wb" causality="output" variability="continuous" initial="calculated">
       <Real unit="Wb"/>
     </ScalarVariable>
-    <ScalarVariable name="psi_r" valueReference="49" description="Rotor flux linkage magnitude referred to the stator, Wb" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="psi_r" valueReference="50" description="Rotor flux linkage magnitude referred to the stator, Wb" causality="output" variability="continuous" initial="calculated">
       <Real unit="Wb"/>
     </ScalarVariable>
-    <ScalarVariable name="i_s_a" valueReference="50" description="Stator current of phase a, A, positive into the machine" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="i_s_a" valueReference="51" description="Stator current of phase a, A, positive into the machine" causality="output" variability="continuous" initial="calculated">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="i_s_b" valueReference="51" description="Stator current of phase b, A, positive into the machine" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="i_s_b" valueReference="52" description="Stator current of phase b, A, positive into the machine" causality="output" variability="continuous" initial="calculated">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="i_s_c" valueReference="52" description="Stator current of phase c, A, positive into the machine" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="i_s_c" valueReference="53" description="Stator current of phase c, A, positive into the machine" causality="output" variability="continuous" initial="calculated">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="i_r_a" valueReference="53" description="Rotor current of phase a, referred to the stator and expressed in stator coordinates, A" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="i_r_a" valueReference="54" description="Rotor current of phase a, referred to the stator and expressed in stator coordinates, A" causality="output" variability="continuous" initial="calculated">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="i_r_b" valueReference="54" description="Rotor current of phase b, referred to the stator and expressed in stator coordinates, A" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="i_r_b" valueReference="55" description="Rotor current of phase b, referred to the stator and expressed in stator coordinates, A" causality="output" variability="continuous" initial="calculated">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="i_r_c" valueReference="55" description="Rotor current of phase c, referred to the stator and expressed in stator coordinates, A" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="i_r_c" valueReference="56" description="Rotor current of phase c, referred to the stator and expressed in stator coordinates, A" causality="output" variability="continuous" initial="calculated">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="u_s_a" valueReference="56" description="Stator phase-to-neutral voltage of phase a from the inverter state at the communication point, V" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="u_s_a" valueReference="57" description="Stator phase-to-neutral voltage of phase a from the inverter state at the communication point, V" causality="output" variability="continuous" initial="calculated">
       <Real unit="V"/>
     </ScalarVariable>
-    <ScalarVariable name="u_s_b" valueReference="57" description="Stator phase-to-neutral voltage of phase b, V" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="u_s_b" valueReference="58" description="Stator phase-to-neutral voltage of phase b, V" causality="output" variability="continuous" initial="calculated">
       <Real unit="V"/>
     </ScalarVariable>
-    <ScalarVariable name="u_s_c" valueReference="58" description="Stator phase-to-neutral voltage of phase c, V" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="u_s_c" valueReference="59" description="Stator phase-to-neutral voltage of phase c, V" causality="output" variability="continuous" initial="calculated">
       <Real unit="V"/>
     </ScalarVariable>
-    <ScalarVariable name="omega_rotor" valueReference="59" description="Rotor speed the motor ran at: omega_m, or the integrated speed with lumped_mechanics, rad/s" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="omega_rotor" valueReference="60" description="Rotor speed the motor ran at: omega_m, or the integrated speed with lumped_mechanics, rad/s" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="f_s" valueReference="60" description="Stator (flux) frequency averaged over the last communication step, Hz, positive = forward rotating field" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_s" valueReference="61" description="Stator (flux) frequency averaged over the last communication step, Hz, positive = forward rotating field" causality="output" variability="continuous" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f_slip" valueReference="61" description="Slip frequency f_s - n_p*omega_rotor/(2 pi), Hz, positive when motoring" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_slip" valueReference="62" description="Slip frequency f_s - n_p*omega_rotor/(2 pi), Hz, positive when motoring" causality="output" variability="continuous" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="P_mech" valueReference="62" description="Mechanical (air-gap) power T_e*omega averaged over the last step, W, positive = motoring" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P_mech" valueReference="63" description="Mechanical (air-gap) power T_e*omega averaged over the last step, W, positive = motoring" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
-    <ScalarVariable name="P_dc" valueReference="63" description="Electrical power into the machine u.i (= inverter DC-side power for a lossless inverter) averaged over the last step, W, positive = motoring" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P_dc" valueReference="64" description="Electrical power into the machine u.i (= inverter DC-side power for a lossless inverter) averaged over the last step, W, positive = motoring" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
-    <ScalarVariable name="P_loss" valueReference="64" description="Stator and rotor copper losses averaged over the last step, W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P_loss" valueReference="65" description="Stator and rotor copper losses averaged over the last step, W" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
-    <ScalarVariable name="P_grid" valueReference="65" description="Catenary power for n_grid_motors motors like this one plus the auxiliary load, W, positive = drawn, negative = fed back: Eq. (12) as written (P_F on P_mech when motoring, -P_B when braking) while the motor&apos;s electrical power P_dc has the sign of P_mech; while the drive brakes but draws (P_mech &lt; 0 &lt; P_dc, at low speed) n P_dc/(eta_g eta_i) + S_aux cos phi_aux, drawn" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="P_grid" valueReference="66" description="Catenary power for n_grid_motors motors like this one plus the auxiliary load, W, positive = drawn, negative = fed back, on P_mech and the electrical power P_mech + P_loss averaged over tau_grid: Eq. (12) as written (P_F on P_mech when motoring, -P_B when braking) while the two have one sign; where the drive brakes but its losses exceed the braking power (P_mech &lt; 0 &lt; P_mech + P_loss: plugging) n (P_mech + P_loss)/(eta_g eta_i) + S_aux cos phi_aux, drawn" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
-    <ScalarVariable name="T_brake_undelivered" valueReference="66" description="Braking torque demanded of the drive that it does not deliver, at the last sample, N.m, &gt;= 0: the demand against the rotation (T_ref_in, or the speed PI&apos;s output within +-T_max) less the braking torque reference applied (T_ref), for a friction brake or an importer&apos;s brake blending. Nonzero where the envelope, the brake fade below omega_fade_start, a blocked inverter or the direction rules hold the braking back" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="T_brake_undelivered" valueReference="67" description="Braking torque demanded of the drive that it does not deliver, at the last sample, N.m, &gt;= 0: the demand against the rotation (T_ref_in, or the speed PI&apos;s output within +-T_max) less the braking torque reference applied (T_ref), for a friction brake or an importer&apos;s brake blending. Nonzero where the envelope, the brake fade below omega_fade_start, a blocked inverter or the direction rules hold the braking back" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="i_rr_a" valueReference="67" description="Rotor current of phase a in rotor coordinates (the current in the rotor&apos;s own phase a, referred to the stator&apos;s turns; at the slip frequency in steady state), A" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="i_rr_a" valueReference="68" description="Rotor current of phase a in rotor coordinates (the current in the rotor&apos;s own phase a, referred to the stator&apos;s turns; at the slip frequency in steady state), A" causality="output" variability="continuous" initial="calculated">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="i_rr_b" valueReference="68" description="Rotor current of phase b in rotor coordinates, referred to the stator, A" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="i_rr_b" valueReference="69" description="Rotor current of phase b in rotor coordinates, referred to the stator, A" causality="output" variability="continuous" initial="calculated">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="i_rr_c" valueReference="69" description="Rotor current of phase c in rotor coordinates, referred to the stator, A" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="i_rr_c" valueReference="70" description="Rotor current of phase c in rotor coordinates, referred to the stator, A" causality="output" variability="continuous" initial="calculated">
       <Real unit="A"/>
     </ScalarVariable>
     <ScalarVariable name="n_p" valueReference="0" description="Number of pole pairs. [P] 49 Hz stator = 2 x 24.5 Hz pinion rotation" causality="parameter" variability="fixed" initial="exact">
@@ -319,7 +322,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="39" dependencies="" dependenciesKind=""/>
       <Unknown index="40" dependencies="" dependenciesKind=""/>
       <Unknown index="41" dependencies="" dependenciesKind=""/>
       <Unknown index="42" dependencies="" dependenciesKind=""/>
@@ -351,23 +353,23 @@
       <Unknown index="68" dependencies="" dependenciesKind=""/>
       <Unknown index="69" dependencies="" dependenciesKind=""/>
       <Unknown index="70" dependencies="" dependenciesKind=""/>
-      <Unknown index="74" dependencies="" dependenciesKind=""/>
+      <Unknown index="71" dependencies="" dependenciesKind=""/>
       <Unknown index="75" dependencies="" dependenciesKind=""/>
       <Unknown index="76" dependencies="" dependenciesKind=""/>
       <Unknown index="77" dependencies="" dependenciesKind=""/>
       <Unknown index="78" dependencies="" dependenciesKind=""/>
       <Unknown index="79" dependencies="" dependenciesKind=""/>
+      <Unknown index="80" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="26" dependencies="17 19" dependenciesKind="dependent dependent"/>
-      <Unknown index="27" dependencies="9 11 22 71" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="28" dependencies="3 4 5 11 71" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="39" dependencies="" dependenciesKind=""/>
+      <Unknown index="27" dependencies="9 11 22 72" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="28" dependencies="3 4 5 11 72" dependenciesKind="dependent dependent dependent dependent dependent"/>
       <Unknown index="40" dependencies="" dependenciesKind=""/>
       <Unknown index="41" dependencies="" dependenciesKind=""/>
-      <Unknown index="42" dependencies="17 19 34 38 71 83" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="43" dependencies="11 22 34 38 71 83" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="44" dependencies="" dependenciesKind=""/>
+      <Unknown index="42" dependencies="" dependenciesKind=""/>
+      <Unknown index="43" dependencies="17 19 35 39 72 84" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="44" dependencies="11 22 35 39 72 84" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="45" dependencies="" dependenciesKind=""/>
       <Unknown index="46" dependencies="" dependenciesKind=""/>
       <Unknown index="47" dependencies="" dependenciesKind=""/>
@@ -383,23 +385,24 @@
       <Unknown index="57" dependencies="" dependenciesKind=""/>
       <Unknown index="58" dependencies="" dependenciesKind=""/>
       <Unknown index="59" dependencies="" dependenciesKind=""/>
-      <Unknown index="60" dependencies="8 34 83" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="61" dependencies="8 34 71 83" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="62" dependencies="" dependenciesKind=""/>
-      <Unknown index="63" dependencies="8 34" dependenciesKind="dependent dependent"/>
-      <Unknown index="64" dependencies="" dependenciesKind=""/>
+      <Unknown index="60" dependencies="" dependenciesKind=""/>
+      <Unknown index="61" dependencies="8 35 84" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="62" dependencies="8 35 72 84" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="63" dependencies="" dependenciesKind=""/>
+      <Unknown index="64" dependencies="8 35" dependenciesKind="dependent dependent"/>
       <Unknown index="65" dependencies="" dependenciesKind=""/>
-      <Unknown index="66" dependencies="32 33" dependenciesKind="dependent dependent"/>
-      <Unknown index="67" dependencies="" dependenciesKind=""/>
+      <Unknown index="66" dependencies="" dependenciesKind=""/>
+      <Unknown index="67" dependencies="32 33" dependenciesKind="dependent dependent"/>
       <Unknown index="68" dependencies="" dependenciesKind=""/>
       <Unknown index="69" dependencies="" dependenciesKind=""/>
       <Unknown index="70" dependencies="" dependenciesKind=""/>
-      <Unknown index="74" dependencies="" dependenciesKind=""/>
+      <Unknown index="71" dependencies="" dependenciesKind=""/>
       <Unknown index="75" dependencies="" dependenciesKind=""/>
       <Unknown index="76" dependencies="" dependenciesKind=""/>
       <Unknown index="77" dependencies="" dependenciesKind=""/>
-      <Unknown index="78" dependencies="34 38 71 83" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="79" dependencies="" dependenciesKind=""/>
+      <Unknown index="78" dependencies="" dependenciesKind=""/>
+      <Unknown index="79" dependencies="35 39 72 84" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="80" dependencies="" dependenciesKind=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -115,12 +115,13 @@ impl Fade {
     }
 
     /// The braking torque the drive applies at `|ω| = w` for a braking demand `demand` ≥ 0
-    /// within the envelope's `limit`: the linear fade, then only where it feeds power back.
+    /// within the envelope's `limit`: the linear fade below `start`, and at every speed only
+    /// where it feeds power back (a light braking demand at speed, below `T_lo`, would draw
+    /// the magnetising losses less its braking power: it is not applied either).
     pub fn braking(&self, w: f64, demand: f64, limit: f64, torque_max: f64) -> f64 {
-        if self.plugging || w >= self.start {
+        if self.plugging {
             return demand.min(limit);
         }
-        let ramp = ((w - self.end) / (self.start - self.end)).clamp(0.0, 1.0);
         let m = LOSS_MARGIN;
         let disc = w * w - 4.0 * m * m * self.loss_k * self.loss_0;
         if disc < 0.0 || w < STANDSTILL {
@@ -130,6 +131,7 @@ impl Fade {
             (w - disc.sqrt()) / (2.0 * m * self.loss_k),
             (w + disc.sqrt()) / (2.0 * m * self.loss_k),
         );
+        let ramp = ((w - self.end) / (self.start - self.end)).clamp(0.0, 1.0);
         let t = demand.min(limit).min(torque_max * ramp).min(hi);
         if t < lo { 0.0 } else { t }
     }
@@ -304,6 +306,8 @@ pub struct Dtc {
     pub low_samples: u64,
     /// Consecutive samples with the rotor turning against the commanded direction.
     pub against_samples: u64,
+    /// The last nonzero commanded direction, ±1 (+1 until one is commanded).
+    pub heading: f64,
     /// [`event`] flags since the model last cleared them.
     pub events: u16,
     /// The braking demand not applied at the last sample, N·m.
@@ -329,6 +333,7 @@ impl Default for Dtc {
             off_samples: 0,
             low_samples: 0,
             against_samples: 0,
+            heading: 1.0,
             events: 0,
             undelivered: 0.0,
         }
@@ -393,7 +398,10 @@ impl Dtc {
         self.samples += 1;
         self.i_prev = i_s;
         self.torque_est = p.pole_pairs * (self.psi_est.re * i_s.im - self.psi_est.im * i_s.re);
-        let direction = reference.direction();
+        let direction = self.direction(reference);
+        if direction != 0.0 {
+            self.heading = direction;
+        }
         let (lo, hi) = self.window(p, env, omega_m, direction);
         // Speed mode: the PI's unsaturated demand.
         let demand = match reference {
@@ -406,7 +414,8 @@ impl Dtc {
         };
         if demand.abs() > env.torque {
             self.events |= event::LIMITED;
-            if matches!(env.bound, Bound::PullOut | Bound::Current) {
+            if matches!(env.bound, Bound::PullOut | Bound::Current) && env.psi < p.envelope.psi_nom
+            {
                 self.events |= event::VOLTAGE;
             }
         }
@@ -599,9 +608,10 @@ impl Dtc {
         // The torque of each sign: in the commanded direction (motoring, or holding a
         // rollback against it), braking a rotation, or neither.
         let side = |sign: f64| -> f64 {
-            if f.plugging || sign == direction {
+            let brakes = sign * omega_m < 0.0 && w >= STANDSTILL;
+            if f.plugging || (sign == direction && !(brakes && w > f.end)) {
                 limit
-            } else if sign * omega_m < 0.0 && w >= STANDSTILL {
+            } else if brakes {
                 brake
             } else {
                 0.0
@@ -624,18 +634,29 @@ impl Dtc {
         let torque_max = p.envelope.torque_max;
         let mut a = Applied::asked(demand, omega_m, direction, torque_max);
         a.torque = demand.clamp(lo, hi);
-        // Braking, unless it is the commanded direction's torque holding a rollback.
-        if a.torque * a.travel < 0.0 && a.torque * direction <= 0.0 {
-            let w = omega_m.abs();
+        // Braking, unless it is the commanded direction's torque holding a rollback (within
+        // omega_fade_end: beyond it a rotation against the command is braked first).
+        let w = omega_m.abs();
+        if a.torque * a.travel < 0.0 && (a.torque * direction <= 0.0 || w > p.fade.end) {
             a.torque = -a.travel * p.fade.braking(w, a.torque.abs(), env.torque, torque_max);
         }
         a
     }
 
+    /// The direction `reference` commands: its own ([`Reference::direction`]), or for a zero
+    /// speed reference the last one commanded (forward at the start), so that a rollback
+    /// from a stop is met in the direction the car was going.
+    fn direction(&self, reference: Reference) -> f64 {
+        match reference.direction() {
+            0.0 => self.heading,
+            d => d,
+        }
+    }
+
     /// The braking demand (N·m, ≥ 0) of `reference` with the pulses blocked: the torque
     /// command, or what the speed PI would ask with its integral held.
     pub fn blocked_demand(&self, p: &DtcParams, reference: Reference, omega_m: f64) -> f64 {
-        let direction = reference.direction();
+        let direction = self.direction(reference);
         let demand = match reference {
             Reference::Torque { torque, .. } => torque,
             Reference::Speed { omega_ref, omega_m } => p.kp * (omega_ref - omega_m) + self.integral,

@@ -38,6 +38,8 @@ struct Config {
     /// The DC-link voltage the vectors, the envelope's voltage and the guard are for, V.
     vdc: f64,
     vdc_min: f64,
+    /// Averaging time of the grid power, s (0: each step's means).
+    tau_grid: f64,
     k_u: f64,
     /// Field-weakening speed at the rated DC-link voltage, rad/s.
     omega_fw_nom: f64,
@@ -86,6 +88,8 @@ struct State {
     open: bool,
     /// Largest `|i_s|²` at the samples of the present step (reset at each step).
     peak: f64,
+    /// `P_mech` and `P_mech + P_loss` averaged over `tau_grid`, W (for `P_grid`).
+    grid_power: [f64; 2],
 }
 
 /// The largest rotor speed a state may have, rad/s (five times the inputs' range): with
@@ -314,6 +318,7 @@ impl Config {
             env_omega: omega,
             vdc,
             vdc_min: v[R::Vdc_min],
+            tau_grid: v[R::tau_grid],
             k_u,
             omega_fw_nom: voltage_nom / (machine.pole_pairs * psi_ref),
         })
@@ -329,8 +334,8 @@ impl Config {
         (self.dtc.vectors, e.voltage, self.dtc.guard_zone) =
             voltage_dependent(vdc, self.k_u, e.current_max, self.dtc.ts, e.sigma_ls);
         self.vdc = vdc;
-        // The envelope at the present speed is recomputed at the next sample.
-        self.env_omega = f64::NAN;
+        // The envelope at the last sample's speed, for the new voltage.
+        self.env = self.dtc.envelope.at(self.env_omega);
     }
 
     /// The envelope at `omega`, recomputed only when the speed changed.
@@ -378,6 +383,7 @@ impl State {
             flagged: [f64::NEG_INFINITY; WARNINGS.len()],
             open: false,
             peak: 0.0,
+            grid_power: [0.0; 2],
         }
     }
 
@@ -401,6 +407,7 @@ impl State {
             ]
             .iter()
             .chain([d.torque_ref, d.theta, d.bias, self.theta_r, d.undelivered].iter())
+            .chain(self.grid_power.iter())
             .all(|x| x.is_finite());
         if !finite {
             return Err("a non-finite value in the motor's state".into());
@@ -621,7 +628,11 @@ impl TractionMotor {
         v[R::P_mech] = p_mech;
         v[R::P_dc] = p_dc;
         v[R::P_loss] = p_loss;
-        v[R::P_grid] = cfg.grid.catenary_power(p_mech, p_dc);
+        let [grid_mech, grid_electric] = match step {
+            Some(_) => st.grid_power,
+            None => [p_mech, p_mech + p_loss],
+        };
+        v[R::P_grid] = cfg.grid.catenary_power(grid_mech, grid_electric);
         v[R::T_brake_undelivered] = st.dtc.undelivered;
         v[I::vector] = i32::from(st.dtc.vector);
         v[I::sector] = i32::from(st.dtc.sector);
@@ -779,6 +790,15 @@ impl fmi_core::Model for TractionMotor {
         }
         self.check_finite()?;
         self.update_status(ctx, torque_in);
+        // The grid side's average: exact for powers held over the step.
+        let keep = match self.cfg.tau_grid {
+            0.0 => 0.0,
+            tau => (-h / tau).exp(),
+        };
+        let now = [acc.e_mech / h, (acc.e_mech + acc.e_loss) / h];
+        for (avg, x) in self.st.grid_power.iter_mut().zip(now) {
+            *avg = x + keep * (*avg - x);
+        }
         self.write_outputs(v, Some((h, &acc)));
         Ok(())
     }
@@ -809,14 +829,15 @@ impl fmi_core::Model for TractionMotor {
         ] {
             w.f64(x);
         }
-        for x in st.flagged {
-            w.f64(x);
+        for x in st.flagged.iter().chain(&st.grid_power) {
+            w.f64(*x);
         }
         w.u64(st.next_sample);
         w.u64(d.samples);
         w.u64(d.off_samples);
         w.u64(d.low_samples);
         w.u64(d.against_samples);
+        w.f64(d.heading);
         w.f64(self.cfg.env_omega);
         w.i32(i32::from(st.status));
         w.bool(d.flux_up);
@@ -840,11 +861,19 @@ impl fmi_core::Model for TractionMotor {
         for x in flagged.iter_mut() {
             *x = r.f64()?;
         }
+        let grid_power = [r.f64()?, r.f64()?];
         let next_sample = r.u64()?;
         let samples = r.u64()?;
         let off_samples = r.u64()?;
         let low_samples = r.u64()?;
         let against_samples = r.u64()?;
+        let heading = r.f64()?;
+        if heading != 1.0 && heading != -1.0 {
+            return Err(StateError::Malformed(format!(
+                "direction {}",
+                fmi_core::error::show(heading)
+            )));
+        }
         let env_omega = r.f64()?;
         let status = r.i32()?;
         let flux_up = r.bool()?;
@@ -879,6 +908,7 @@ impl fmi_core::Model for TractionMotor {
             off_samples,
             low_samples,
             against_samples,
+            heading,
             events: 0,
             undelivered: f[10],
         };
@@ -898,6 +928,7 @@ impl fmi_core::Model for TractionMotor {
             flagged,
             open,
             peak: 0.0,
+            grid_power,
         };
         st.check(&cfg).map_err(StateError::Malformed)?;
         if env_omega.is_nan() || env_omega.abs() > MAX_SPEED {

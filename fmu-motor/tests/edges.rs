@@ -6,8 +6,10 @@
 
 mod common;
 
-use common::{Motor, circuit_at_slip, default_machine, start_value};
-use fmu_motor::dtc::{DIRECTION_TIME, STANDSTILL};
+use common::{Motor, circuit_at_slip, default_machine, start_value, start_value_int};
+use fmi_core::instance::Instance;
+use fmu_motor::TractionMotor;
+use fmu_motor::dtc::{DIRECTION_TIME, LOSS_MARGIN, STANDSTILL};
 use fmu_motor::variables::{B, I, R};
 use std::sync::{Arc, Mutex};
 
@@ -78,7 +80,9 @@ fn braking_through_low_speed_never_draws_power_and_reports_what_it_does_not_deli
     for omega in [
         1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 12.0, 14.0, 16.0, 20.0, 30.0, 45.0, 60.0,
     ] {
-        for demand in [-t_max, -0.5 * t_max, -0.2 * t_max] {
+        // Full, half, a fifth and a light demand (a hundredth: 25 N·m, whose braking power at
+        // these speeds is below the machine's no-load losses).
+        for demand in [-t_max, -0.5 * t_max, -0.2 * t_max, -0.01 * t_max] {
             let mut m = torque_mode(omega, demand, &[]);
             settle(&mut m, 0.05);
             let (mut braked, mut worst) = (0usize, f64::NEG_INFINITY);
@@ -115,15 +119,28 @@ fn braking_through_low_speed_never_draws_power_and_reports_what_it_does_not_deli
                 }
             });
             // Where the circuit says no braking torque feeds power back, none is applied;
-            // above the fade band the whole demand is.
+            // above the fade band the whole demand is wherever its braking power clearly
+            // exceeds the circuit's losses at that torque (beyond the model's ripple margin).
             if omega < still {
                 assert_eq!(
                     braked, 0,
                     "{omega} rad/s: braking below the break-even speed"
                 );
             }
-            if omega >= fade_start {
-                assert!(braked > 0 && m.get(R::T_brake_undelivered) == 0.0);
+            let clearly = demand.abs() * omega > 1.2 * LOSS_MARGIN * circuit_losses(demand.abs());
+            if omega >= fade_start && clearly {
+                assert!(
+                    braked > 0 && m.get(R::T_brake_undelivered) == 0.0,
+                    "{omega} rad/s, {demand} N·m: not delivered in full"
+                );
+            }
+            // A braking torque applied is one whose braking power covers the circuit's losses.
+            let applied = m.get(R::T_ref).abs();
+            if applied > 0.0 {
+                assert!(
+                    applied * omega >= circuit_losses(applied),
+                    "{omega} rad/s: {applied} N·m applied, its losses exceed its braking power"
+                );
             }
             assert!(
                 worst <= 0.0,
@@ -354,6 +371,66 @@ fn a_voltage_the_reference_cannot_be_served_at_raises_a_bit_in_both_modes() {
         0,
         "at 3000 V the rating bounds, not the voltage"
     );
+    // A current limit that bounds the torque at full flux is the rating, not the voltage.
+    let mut m = Motor::new(&[(R::I_max, 300.0)], &[(I::control_mode, 1)], &[]);
+    m.set(R::omega_m, 50.0);
+    m.set(R::T_ref_in, start_value(R::T_max));
+    settle(&mut m, 0.05);
+    assert_eq!(m.get(R::psi_ref_fw), start_value(R::psi_ref), "full flux");
+    assert_eq!(m.geti(I::limit), 4, "the current bounds the torque");
+    assert_eq!(
+        m.geti(I::status) & VOLTAGE,
+        0,
+        "current-limited at full flux"
+    );
+}
+
+#[test]
+fn a_reversal_commanded_while_moving_brakes_first_and_never_plugs() {
+    // The rotor turning forward faster than a rollback (omega_fade_end) while reverse is
+    // selected with a full reverse torque: that torque brakes the rotation, so the brake's
+    // rules hold: no 20 ms window draws, the field turns with the rotor, and what is not
+    // applied is reported.
+    let t_max = start_value(R::T_max);
+    for omega in [6.0, 8.0, 12.0, 30.0] {
+        assert!(omega > start_value(R::omega_fade_end));
+        let mut m = torque_mode(omega, -t_max, &[(B::reverse, true)]);
+        settle(&mut m, 0.05);
+        let (mut draw, mut f_s) = (common::Mean::default(), common::Mean::default());
+        m.run(0.2, |m| {
+            draw.add(m.get(R::P_dc));
+            f_s.add(m.get(R::f_s));
+            if draw.n == 200 {
+                assert!(
+                    draw.get() <= 0.0 || m.get(R::T_ref) == 0.0,
+                    "{omega} rad/s: draws {:.0} W braking",
+                    draw.get()
+                );
+                assert!(f_s.get() > 0.0, "{omega} rad/s: field at {} Hz", f_s.get());
+                (draw, f_s) = Default::default();
+            }
+            assert!(m.get(R::T_ref) <= 0.0);
+            assert!(
+                (m.get(R::T_brake_undelivered) - (t_max + m.get(R::T_ref))).abs() < 1e-9,
+                "{omega} rad/s: undelivered"
+            );
+        });
+    }
+}
+
+#[test]
+fn a_state_saved_right_after_a_voltage_change_restores() {
+    // Vdc changed, then a step shorter than a DTC sample: the state must serialize and
+    // restore (the envelope at the new voltage is part of it).
+    let mut m = torque_mode(300.0, 1000.0, &[]);
+    settle(&mut m, 0.02);
+    m.set(R::Vdc, 2000.0);
+    m.inst.do_step("test", m.time(), 5e-6).unwrap();
+    let bytes = Instance::<TractionMotor>::serialize(&m.inst.snapshot());
+    let restored = Instance::<TractionMotor>::deserialize(&bytes).expect("restores");
+    let limit = m.get(R::T_limit);
+    m.inst.restore(&restored);
+    assert_eq!(m.get(R::T_limit), limit);
 }
 
 #[test]
@@ -422,37 +499,107 @@ fn below_vdc_min_the_pulses_block_and_the_diode_bit_says_when_the_model_is_outsi
     assert_ne!(status & 2048, 0);
 }
 
+/// Eq. (12) on a motor's mean mechanical and electrical powers (W): the drawn line while the
+/// DC link draws, the fed-back line while it feeds back, on the mechanical power where the two
+/// agree in sign and on the electrical power through drive and converter where they do not.
+fn eq12(p_mech: f64, p_dc: f64) -> f64 {
+    let aux = start_value(R::S_aux) * start_value(R::cos_phi_aux);
+    let n = f64::from(start_value_int(I::n_grid_motors));
+    let (g, m, i) = (
+        start_value(R::eta_g),
+        start_value(R::eta_M),
+        start_value(R::eta_i),
+    );
+    aux + match (p_mech >= 0.0, p_dc >= 0.0) {
+        (true, true) => n * p_mech / (g * m * i),
+        (false, false) => n * p_mech * g * m * i,
+        (false, true) => n * p_dc / (g * i),
+        (true, false) => n * p_dc * g * i,
+    }
+}
+
+#[test]
+fn p_grid_at_light_load_is_eq12_of_the_mean_powers() {
+    // At light load the switching ripple of P_dc in one step exceeds its mean: Eq. (12) taken
+    // on each step's sign would bias the mean. Over 0.5 s, P_grid's mean must be Eq. (12) of
+    // the mean powers, within 2 % of the motors' share (the average's lag and ripple).
+    let n = f64::from(start_value_int(I::n_grid_motors));
+    let eta = start_value(R::eta_g) * start_value(R::eta_M) * start_value(R::eta_i);
+    for (omega, torque) in [
+        (153.0, 100.0),
+        (60.0, 100.0),
+        (40.0, -150.0),
+        (153.0, -600.0),
+        (300.0, 800.0),
+    ] {
+        let mut m = torque_mode(omega, torque, &[]);
+        settle(&mut m, 0.1);
+        let (mut grid, mut mech, mut dc) = (
+            common::Mean::default(),
+            common::Mean::default(),
+            common::Mean::default(),
+        );
+        m.run(0.5, |m| {
+            grid.add(m.get(R::P_grid));
+            mech.add(m.get(R::P_mech));
+            dc.add(m.get(R::P_dc));
+        });
+        let want = eq12(mech.get(), dc.get());
+        let share = n * mech.get().abs() / eta;
+        eprintln!(
+            "{omega} rad/s, {torque} N.m: P_grid {:.1} kW, Eq. (12) of the means {:.1} kW (P_mech {:.2} kW, P_dc {:.2} kW)",
+            grid.get() / 1e3,
+            want / 1e3,
+            mech.get() / 1e3,
+            dc.get() / 1e3
+        );
+        assert!(
+            (grid.get() - want).abs() <= 0.02 * share,
+            "{omega} rad/s, {torque} N.m: P_grid {} W, Eq. (12) {want} W",
+            grid.get()
+        );
+    }
+}
+
 #[test]
 fn p_grid_follows_the_sign_of_the_dc_link_power_through_a_stop() {
     let aux = start_value(R::S_aux) * start_value(R::cos_phi_aux);
-    let n = 16.0;
-    let eta = start_value(R::eta_g) * start_value(R::eta_M) * start_value(R::eta_i);
-    let eta_gi = start_value(R::eta_g) * start_value(R::eta_i);
     for plugging in [false, true] {
-        let mut m = lumped(25.0, 0.0, &[(B::plugging, plugging)]);
-        let mut drew_while_braking = 0usize;
+        // A rotor of 200 kg·m² (a tenth of the car's equivalent inertia per motor): a stop of
+        // about 2 s at full braking.
+        let mut m = Motor::new(
+            &[(R::omega_m_start, 25.0), (R::J, 200.0), (R::D, 20.0)],
+            &[],
+            &[(B::lumped_mechanics, true), (B::plugging, plugging)],
+        );
+        m.set(R::omega_ref, 0.0);
+        let (mut drew_while_braking, mut windows) = (0usize, 0usize);
+        let (mut grid, mut dc) = (common::Mean::default(), common::Mean::default());
+        // The largest torque reference in the window: braking throughout when below zero.
+        let mut t_ref = f64::NEG_INFINITY;
         m.run(6.0, |m| {
-            let (p_grid, p_dc, p_mech) = (m.get(R::P_grid), m.get(R::P_dc), m.get(R::P_mech));
-            let want = match (p_mech >= 0.0, p_dc >= 0.0) {
-                (true, true) => n * p_mech / eta + aux,
-                (false, false) => n * p_mech * eta + aux,
-                (false, true) => {
-                    drew_while_braking += 1;
-                    n * p_dc / eta_gi + aux
+            grid.add(m.get(R::P_grid));
+            dc.add(m.get(R::P_dc));
+            t_ref = t_ref.max(m.get(R::T_ref));
+            // 50 ms windows, after the magnetising and the average's settling.
+            if grid.n == 500 {
+                let (g, p_dc) = (grid.get() - aux, dc.get());
+                if m.time() > 0.2 && p_dc.abs() > 2e3 {
+                    windows += 1;
+                    // Drawn exactly when the DC link draws.
+                    assert!(
+                        g * p_dc > 0.0,
+                        "P_grid - aux {g} W for P_dc {p_dc} W at {} s",
+                        m.time()
+                    );
+                    drew_while_braking += usize::from(t_ref < 0.0 && p_dc > 0.0);
                 }
-                (true, false) => n * p_dc * eta_gi + aux,
-            };
-            assert!((p_grid - want).abs() <= 1e-9 * want.abs().max(aux));
-            // Drawn exactly when the DC link draws.
-            assert!(
-                (p_grid - aux) * p_dc >= 0.0,
-                "P_grid {p_grid} W for P_dc {p_dc} W"
-            );
+                (grid, dc, t_ref) = (Default::default(), Default::default(), f64::NEG_INFINITY);
+            }
         });
-        if plugging {
-            // Braking below the break-even speed draws, and is counted as drawn.
-            assert!(drew_while_braking > 0);
-        }
+        assert!(windows > 20, "{windows} windows");
+        // Braking below the break-even speed draws only with plugging, and is counted as drawn.
+        assert_eq!(drew_while_braking > 0, plugging, "plugging {plugging}");
     }
 }
 
@@ -490,4 +637,42 @@ fn a_flag_flickering_at_its_threshold_warns_once_per_episode() {
     m.set(R::omega_m, w - 0.1);
     m.run(0.05, |_| {});
     assert_eq!(faded(&log), 2, "{:#?}", log.lock().unwrap());
+}
+
+#[test]
+fn a_rollback_from_a_stop_with_a_zero_reference_is_held_and_flagged() {
+    // At rest, speed reference 0 (the last direction: forward), a load pushing backwards
+    // (a gradient): the rotor rolls back freely only while the drive magnetises (at most
+    // T_load/J·50 ms), then the PI holds it with the load's torque in the forward direction
+    // (its proportional part needs T_load/Kp of speed error); the direction bit says so.
+    let (j, load) = (20.0, 300.0);
+    let mut m = Motor::new(
+        &[(R::J, j), (R::D, 0.0)],
+        &[],
+        &[(B::lumped_mechanics, true)],
+    );
+    m.set(R::omega_ref, 0.0);
+    m.set(R::T_load, load);
+    let log = m.messages();
+    let mut lowest = 0.0f64;
+    m.run(3.0, |m| lowest = lowest.min(m.get(R::omega_rotor)));
+    let bound = load / j * 0.05 + load / start_value(R::Kp);
+    assert!(
+        lowest > -bound,
+        "rolled back to {lowest} rad/s (bound {bound})"
+    );
+    assert!(
+        (m.get(R::T_ref) - load).abs() < 0.1 * load,
+        "holding {} N.m",
+        m.get(R::T_ref)
+    );
+    assert_ne!(m.geti(I::status) & DIRECTION, 0);
+    let log = log.lock().unwrap();
+    assert_eq!(
+        log.iter()
+            .filter(|m| m.contains("against the commanded direction"))
+            .count(),
+        1,
+        "{log:#?}"
+    );
 }

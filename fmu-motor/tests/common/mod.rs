@@ -125,6 +125,13 @@ pub fn start_value(r: R) -> f64 {
     }
 }
 
+pub fn start_value_int(i: I) -> i32 {
+    match i.spec().start {
+        fmi_core::Start::Integer(x) => x,
+        _ => unreachable!("{i:?} has no integer start value"),
+    }
+}
+
 /// Running mean.
 #[derive(Default)]
 pub struct Mean {
