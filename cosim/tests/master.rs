@@ -162,8 +162,8 @@ fn bad_input_names_the_culprit() {
             "phase 'a': set 'car.T_m1' is a connected input",
         ),
         (
-            "[[phases]]\nname = \"a\"\nduration = 0.01\n[phases.set]\n\"motor1.Vdc\" = 2400.0\n",
-            "phase 'a': set 'motor1.Vdc' is a fixed parameter",
+            "[[phases]]\nname = \"a\"\nduration = 0.01\n[phases.set]\n\"motor1.Vdc_nom\" = 2400.0\n",
+            "phase 'a': set 'motor1.Vdc_nom' is a fixed parameter",
         ),
         (
             "[[phases]]\nname = \"a\"\nduration = 0.01\n[[phases]]\nname = \"a\"\nduration = 0.01\n",
@@ -655,11 +655,12 @@ fn a_stop_from_20_kmh_hands_the_brake_over_without_drawing_power_or_rolling_back
         }
     }
     assert!(braking > 100, "{braking} windows of braking");
-    // Above the fade the demand is delivered in full, below it the rest is reported, and the
-    // flag says so.
+    // Well above the fade the demand is delivered in full (just above it the loss condition
+    // trims full braking: 2350 N·m at 15.4 rad/s), below it the rest is reported, and the flag
+    // says so.
     for j in (0..t.len()).filter(|&j| t[j] > 0.05) {
         let fade = status[j] as i64 & BRAKE_FADE != 0;
-        if w[j] > fade_start * 1.01 {
+        if w[j] > fade_start * 1.3 {
             assert!(
                 !fade && undelivered[j] == 0.0,
                 "at {:.4} s, {:.2} rad/s",
