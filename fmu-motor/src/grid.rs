@@ -26,11 +26,11 @@ pub struct Grid {
 impl Grid {
     /// Catenary power (W) for the mechanical power `p_m` and the electrical power `p_e` (W,
     /// positive = motoring, drawn) of one motor, both averages over a time that the DC link
-    /// would average over (`p_e` the mechanical power plus the losses: without the field
-    /// energy the machine exchanges with its DC link within a switching period): Eq. (12)
-    /// while the two have one sign; where they differ (the drive brakes but its losses exceed
-    /// the braking power: plugging) the electrical power through the drive and converter,
-    /// `n p_e/(η_g η_i)` drawn: drawn exactly when the DC link draws.
+    /// would average over (longer than the switching ripple of the field energy the machine
+    /// exchanges with its DC link): Eq. (12) while the two have one sign; where they differ
+    /// (the drive brakes but draws: plugging; or it motors while the field gives energy back)
+    /// the electrical power through the drive and converter, `n p_e/(η_g η_i)` drawn or
+    /// `n p_e η_g η_i` fed back: drawn exactly when the DC link draws.
     pub fn catenary_power(&self, p_m: f64, p_e: f64) -> f64 {
         let eta = self.eta_g * self.eta_m * self.eta_i;
         let eta_gi = self.eta_g * self.eta_i;

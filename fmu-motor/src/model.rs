@@ -88,7 +88,7 @@ struct State {
     open: bool,
     /// Largest `|i_s|²` at the samples of the present step (reset at each step).
     peak: f64,
-    /// `P_mech` and `P_mech + P_loss` averaged over `tau_grid`, W (for `P_grid`).
+    /// `P_mech` and `P_dc` averaged over `tau_grid`, W (for `P_grid`).
     grid_power: [f64; 2],
 }
 
@@ -630,7 +630,7 @@ impl TractionMotor {
         v[R::P_loss] = p_loss;
         let [grid_mech, grid_electric] = match step {
             Some(_) => st.grid_power,
-            None => [p_mech, p_mech + p_loss],
+            None => [p_mech, p_dc],
         };
         v[R::P_grid] = cfg.grid.catenary_power(grid_mech, grid_electric);
         v[R::T_brake_undelivered] = st.dtc.undelivered;
@@ -795,7 +795,7 @@ impl fmi_core::Model for TractionMotor {
             0.0 => 0.0,
             tau => (-h / tau).exp(),
         };
-        let now = [acc.e_mech / h, (acc.e_mech + acc.e_loss) / h];
+        let now = [acc.e_mech / h, acc.e_dc / h];
         for (avg, x) in self.st.grid_power.iter_mut().zip(now) {
             *avg = x + keep * (*avg - x);
         }

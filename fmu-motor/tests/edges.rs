@@ -445,10 +445,23 @@ fn pulse_blocking_gives_zero_torque_and_a_flying_restart() {
     let mut peak = 0.0f64;
     m.inst.set_boolean(B::pulse_block.vr(), true).unwrap();
     m.step();
+    let (blocked, aux) = (
+        m.time(),
+        start_value(R::S_aux) * start_value(R::cos_phi_aux),
+    );
     m.run(2.0, |m| {
         assert_ne!(m.geti(I::status) & BLOCKED, 0);
         assert_eq!(m.get(R::T_e), 0.0);
         peak = peak.max(m.get(R::i_s_peak));
+        // The open stator exchanges nothing with the DC link: the catenary carries only the
+        // auxiliaries once the grid side's 20 ms average has forgotten the motoring.
+        if m.time() > blocked + 0.5 {
+            assert!(
+                (m.get(R::P_grid) - aux).abs() < 1e-6 * aux,
+                "P_grid {} W blocked",
+                m.get(R::P_grid)
+            );
+        }
     });
     // The rotor flux decays with the rotor time constant L_r/R_r of the open circuit.
     let mc = default_machine();
