@@ -308,6 +308,10 @@ pub struct Dtc {
     pub against_samples: u64,
     /// The last nonzero commanded direction, ±1 (+1 until one is commanded).
     pub heading: f64,
+    /// The commanded direction when the rotor was last at standstill or turning with the
+    /// command (0 until then): a rotation against the command is a rollback while it is the
+    /// present command's, else a rotation to brake first.
+    pub anchor: f64,
     /// [`event`] flags since the model last cleared them.
     pub events: u16,
     /// The braking demand not applied at the last sample, N·m.
@@ -334,6 +338,7 @@ impl Default for Dtc {
             low_samples: 0,
             against_samples: 0,
             heading: 1.0,
+            anchor: 0.0,
             events: 0,
             undelivered: 0.0,
         }
@@ -398,10 +403,7 @@ impl Dtc {
         self.samples += 1;
         self.i_prev = i_s;
         self.torque_est = p.pole_pairs * (self.psi_est.re * i_s.im - self.psi_est.im * i_s.re);
-        let direction = self.direction(reference);
-        if direction != 0.0 {
-            self.heading = direction;
-        }
+        let direction = self.track(reference, omega_m);
         let (lo, hi) = self.window(p, env, omega_m, direction);
         // Speed mode: the PI's unsaturated demand.
         let demand = match reference {
@@ -609,7 +611,7 @@ impl Dtc {
         // rollback against it), braking a rotation, or neither.
         let side = |sign: f64| -> f64 {
             let brakes = sign * omega_m < 0.0 && w >= STANDSTILL;
-            if f.plugging || (sign == direction && !(brakes && w > f.end)) {
+            if f.plugging || (sign == direction && !(brakes && self.anchor != direction)) {
                 limit
             } else if brakes {
                 brake
@@ -634,10 +636,10 @@ impl Dtc {
         let torque_max = p.envelope.torque_max;
         let mut a = Applied::asked(demand, omega_m, direction, torque_max);
         a.torque = demand.clamp(lo, hi);
-        // Braking, unless it is the commanded direction's torque holding a rollback (within
-        // omega_fade_end: beyond it a rotation against the command is braked first).
+        // Braking, unless it is the commanded direction's torque holding a rollback (a rotation
+        // that began under this command: one the rotor had before is braked first).
         let w = omega_m.abs();
-        if a.torque * a.travel < 0.0 && (a.torque * direction <= 0.0 || w > p.fade.end) {
+        if a.torque * a.travel < 0.0 && (a.torque * direction <= 0.0 || self.anchor != direction) {
             a.torque = -a.travel * p.fade.braking(w, a.torque.abs(), env.torque, torque_max);
         }
         a
@@ -651,6 +653,18 @@ impl Dtc {
             0.0 => self.heading,
             d => d,
         }
+    }
+
+    /// The direction `reference` commands at rotor speed `omega_m`, remembered for a zero
+    /// reference ([`Dtc::heading`]) and for telling a rollback from a rotation to brake first
+    /// ([`Dtc::anchor`]); every sample calls it, blocked or not.
+    pub fn track(&mut self, reference: Reference, omega_m: f64) -> f64 {
+        let direction = self.direction(reference);
+        self.heading = direction;
+        if omega_m.abs() < STANDSTILL || omega_m * direction > 0.0 {
+            self.anchor = direction;
+        }
+        direction
     }
 
     /// The braking demand (N·m, ≥ 0) of `reference` with the pulses blocked: the torque

@@ -560,6 +560,7 @@ impl State {
         // do, so the torque is exactly zero (a hysteresis band around zero would hunt).
         let held = reference.direction() == 0.0 && self.omega.abs() < STANDSTILL;
         if c.blocked || held {
+            self.dtc.track(reference, self.omega);
             let asked = self.dtc.blocked_demand(&cfg.dtc, reference, self.omega);
             self.dtc.open(self.psi_s, asked);
             if c.blocked {
@@ -838,6 +839,7 @@ impl fmi_core::Model for TractionMotor {
         w.u64(d.low_samples);
         w.u64(d.against_samples);
         w.f64(d.heading);
+        w.f64(d.anchor);
         w.f64(self.cfg.env_omega);
         w.i32(i32::from(st.status));
         w.bool(d.flux_up);
@@ -868,10 +870,12 @@ impl fmi_core::Model for TractionMotor {
         let low_samples = r.u64()?;
         let against_samples = r.u64()?;
         let heading = r.f64()?;
-        if heading != 1.0 && heading != -1.0 {
+        let anchor = r.f64()?;
+        if (heading != 1.0 && heading != -1.0) || ![-1.0, 0.0, 1.0].contains(&anchor) {
             return Err(StateError::Malformed(format!(
-                "direction {}",
-                fmi_core::error::show(heading)
+                "direction {} (anchored {})",
+                fmi_core::error::show(heading),
+                fmi_core::error::show(anchor)
             )));
         }
         let env_omega = r.f64()?;
@@ -909,6 +913,7 @@ impl fmi_core::Model for TractionMotor {
             low_samples,
             against_samples,
             heading,
+            anchor,
             events: 0,
             undelivered: f[10],
         };
