@@ -750,9 +750,9 @@ fn bad_sweep_files_get_one_line_naming_the_culprit() {
             "'car.T_m1' is a connected input",
         ),
         (
-            "[[axes]]\nname = \"x\"\nphase = \"run\"\nset = [\"motor1.Vdc\"]\nvalues = [2400.0]".to_string(),
+            "[[axes]]\nname = \"x\"\nphase = \"run\"\nset = [\"motor1.Vdc_nom\"]\nvalues = [2400.0]".to_string(),
             "",
-            "'motor1.Vdc' is a fixed parameter",
+            "'motor1.Vdc_nom' is a fixed parameter",
         ),
         (
             format!("[[axes]]\nname = \"x\"\nset = [{t}]\nvalues = [1.0]"),
