@@ -192,7 +192,10 @@ def test_no_output_moves_with_an_input_set_without_a_step(name):
         assert all(u.dependencies == [] for u in md.outputs), "declared without feedthrough"
         before = [value(s, v) for v in outputs]
         for v in (x for x in md.modelVariables if x.causality == "input"):
-            put(s, v, float(v.start) + 100.0)
+            if v.type == "Boolean":
+                put(s, v, v.start != "true")
+            else:
+                put(s, v, float(v.start) + 100.0)
         assert [value(s, v) for v in outputs] == before
     finally:
         s.terminate()

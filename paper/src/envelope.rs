@@ -90,6 +90,11 @@ fn point(fmu: &Arc<Fmu>, overrides: &[(u32, f64)], omega: f64, command: f64) -> 
         &[vr(fmu, "omega_m")?, vr(fmu, "T_ref_in")?],
         &[omega, command],
     )?;
+    // At standstill a negative command is reverse motoring: the direction selector says so
+    // (a braking command at rest brakes nothing).
+    if omega == 0.0 && command < 0.0 {
+        inst.set_boolean(&[vr(fmu, "reverse")?], &[true])?;
+    }
     let reads: Vec<u32> = READ.iter().map(|n| vr(fmu, n)).collect::<Result<_>>()?;
     let ints = [vr(fmu, "limit")?, vr(fmu, "status")?];
     let (n_settle, n_window) = (
@@ -158,9 +163,14 @@ pub fn sweep(fmu_path: &Path, overrides: &[String], speeds: usize) -> Result<Swe
             .map_err(|_| Error::Usage(format!("--set {o}: '{value}' is not a number")))?;
         let r = vr(&fmu, name.trim())?;
         let v = fmu.md().variable(name.trim()).expect("checked");
-        if v.kind != Kind::Real || v.causality != cosim::md::Causality::Parameter {
+        // A parameter, or an input the runs hold at that value (Vdc).
+        let settable = matches!(
+            v.causality,
+            cosim::md::Causality::Parameter | cosim::md::Causality::Input
+        );
+        if v.kind != Kind::Real || !settable {
             return Err(Error::Usage(format!(
-                "--set {o}: '{name}' is not a real parameter"
+                "--set {o}: '{name}' is not a real parameter or input"
             )));
         }
         set.push((r, x));
