@@ -175,7 +175,7 @@ impl Around {
 /// level gives a ratio of about 1; a line gives its amplitude over the floor, which depends
 /// on the noise: a recording's aliased switching noise, and so its rate, moves it (for a
 /// line's size, [`line_amplitude()`]). Returns (amplitude, ratio), or why there is none
-/// (see [`Around::new`]).
+/// (see `Around::new`).
 pub fn line(x: &[f64], dt: f64, f: f64, tol: f64) -> Result<(f64, f64), String> {
     let s = Around::new(x, dt, f, tol)?;
     let mut around: Vec<f64> = s.windows.iter().map(|w| s.largest(w)).collect();
@@ -194,7 +194,7 @@ const HANN_BINS: f64 = 1.5;
 /// window's main lobe is inside), whatever the noise under it: on the Welch spectrum of
 /// 1 s segments, the power in the bins within ±`tol` Hz of `f`, less the noise's share of
 /// them (the median power of a bin of the windows around, as [`line()`] reads them), over
-/// the [`HANN_BINS`] a sinusoid's power spreads over. A noise floor raised by aliasing (a
+/// the `HANN_BINS` a sinusoid's power spreads over. A noise floor raised by aliasing (a
 /// lower recording rate) is subtracted, not added, so the value does not depend on the
 /// recording rate; noise alone reads its fluctuation, about one bin's amplitude. Or why there is none (as [`line()`]).
 pub fn line_amplitude(x: &[f64], dt: f64, f: f64, tol: f64) -> Result<f64, String> {
@@ -213,7 +213,7 @@ pub fn line_amplitude(x: &[f64], dt: f64, f: f64, tol: f64) -> Result<f64, Strin
 
 /// The amplitude of a sinusoid at `f` that stands far above the noise (a supply frequency),
 /// as [`line_amplitude()`] reads it but with nothing subtracted: the power within ±`tol` Hz
-/// of `f` (`tol` ≥ 2 bins) of the Welch spectrum of 1 s segments, over [`HANN_BINS`].
+/// of `f` (`tol` ≥ 2 bins) of the Welch spectrum of 1 s segments, over `HANN_BINS`.
 pub fn band_amplitude(x: &[f64], dt: f64, f: f64, tol: f64) -> f64 {
     let (df, amps) = welch(x, dt, (1.0 / dt).round() as usize);
     let power: f64 = amps
