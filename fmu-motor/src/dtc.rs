@@ -75,6 +75,9 @@ pub struct Fade {
     pub loss_0: f64,
     /// `k`, W/(N·m)².
     pub loss_k: f64,
+    /// The speed above which the ramp is 1 and `T_hi ≥ T_max`: `max(start, m (k T_max +
+    /// P₀/T_max))`, where `T_max ω` covers the losses at `T_max`, rad/s.
+    pub full_speed: f64,
 }
 
 /// Ripple losses of the hysteresis controller over the steady-state ones, as a factor.
@@ -105,12 +108,14 @@ impl Fade {
         let i2 = (psi / env.sigma_ls).powi(2) * (env.sigma.powi(2) + x * x) / (1.0 + x * x);
         let rotor = t * x * machine.rr / (env.sigma * machine.lr * machine.pole_pairs);
         let loss_t = machine.rs * i2 + rotor;
+        let loss_k = ((loss_t - loss_0) / (t * t)).max(f64::MIN_POSITIVE);
         Fade {
             start,
             end,
             plugging,
             loss_0,
-            loss_k: ((loss_t - loss_0) / (t * t)).max(f64::MIN_POSITIVE),
+            loss_k,
+            full_speed: start.max(LOSS_MARGIN * (loss_k * t + loss_0 / t)),
         }
     }
 
@@ -121,6 +126,12 @@ impl Fade {
     pub fn braking(&self, w: f64, demand: f64, limit: f64, torque_max: f64) -> f64 {
         if self.plugging {
             return demand.min(limit);
+        }
+        // Above `full_speed` only the lower root can bind, and `T_lo < 2 m P₀/ω`: a demand
+        // whose power exceeds 2 m P₀ is applied as it is (no square root in the common case).
+        let asked = demand.min(limit);
+        if w >= self.full_speed && asked * w >= 2.0 * LOSS_MARGIN * self.loss_0 {
+            return asked;
         }
         let m = LOSS_MARGIN;
         let disc = w * w - 4.0 * m * m * self.loss_k * self.loss_0;
@@ -196,7 +207,8 @@ pub mod event {
     /// The rotor turns against the commanded direction (faster than [`super::STANDSTILL`],
     /// for longer than [`super::DIRECTION_TIME`]).
     pub const DIRECTION: u16 = 128;
-    /// A braking demand was not applied in full below the fade speed (or at standstill).
+    /// A braking demand was not applied in full: the fade below its speed, a braking torque
+    /// that would not cover the losses, or standstill.
     pub const BRAKE_FADE: u16 = 256;
     /// The torque demand exceeded an envelope set by the DC-link voltage (pull-out or
     /// current at the weakened flux).

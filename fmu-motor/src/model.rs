@@ -137,7 +137,7 @@ const WARNINGS: [(u16, &str); 10] = [
     ),
     (
         event::BRAKE_FADE,
-        "electric brake faded at low speed: part of the braking demand is not delivered (T_brake_undelivered), for the friction brake",
+        "braking demand not delivered in full (the electric brake fades below omega_fade_start, and a braking torque whose power would not cover the machine's losses is not applied): the rest is T_brake_undelivered, for the friction brake",
     ),
     (
         event::VOLTAGE,

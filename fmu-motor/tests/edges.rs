@@ -232,7 +232,10 @@ fn a_stop_from_20_kmh_in_speed_control_ends_at_rest_without_rolling_back() {
         assert_eq!(worst, 0.0, "plugging {plugging}: torque {worst} at rest");
         // One warning per episode, however often the flag flickers at the fade's threshold.
         let log = log.lock().unwrap();
-        let faded = log.iter().filter(|m| m.contains("brake faded")).count();
+        let faded = log
+            .iter()
+            .filter(|m| m.contains("braking demand not delivered"))
+            .count();
         assert_eq!(faded, usize::from(!plugging), "{log:#?}");
     }
 }
@@ -631,7 +634,9 @@ fn a_flag_flickering_at_its_threshold_warns_once_per_episode() {
     let log = m.messages();
     let faded = |log: &Arc<Mutex<Vec<String>>>| {
         let log = log.lock().unwrap();
-        log.iter().filter(|m| m.contains("brake faded")).count()
+        log.iter()
+            .filter(|m| m.contains("braking demand not delivered"))
+            .count()
     };
     let (mut rises, mut last) = (0, false);
     for k in 0..100 {
