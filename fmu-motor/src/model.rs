@@ -40,6 +40,8 @@ struct Config {
     vdc_min: f64,
     /// Averaging time of the grid power, s (0: each step's means).
     tau_grid: f64,
+    /// The step size and `e^{−h/τ_grid}` for it.
+    grid_step: (f64, f64),
     k_u: f64,
     /// Field-weakening speed at the rated DC-link voltage, rad/s.
     omega_fw_nom: f64,
@@ -319,6 +321,7 @@ impl Config {
             vdc,
             vdc_min: v[R::Vdc_min],
             tau_grid: v[R::tau_grid],
+            grid_step: (0.0, 0.0),
             k_u,
             omega_fw_nom: voltage_nom / (machine.pole_pairs * psi_ref),
         })
@@ -336,6 +339,20 @@ impl Config {
         self.vdc = vdc;
         // The envelope at the last sample's speed, for the new voltage.
         self.env = self.dtc.envelope.at(self.env_omega);
+    }
+
+    /// The grid average's decay over a step of `h`, `e^{−h/τ_grid}` (0 without averaging).
+    #[inline]
+    fn grid_keep(&mut self, h: f64) -> f64 {
+        if h.to_bits() != self.grid_step.0.to_bits() {
+            let keep = if self.tau_grid > 0.0 {
+                (-h / self.tau_grid).exp()
+            } else {
+                0.0
+            };
+            self.grid_step = (h, keep);
+        }
+        self.grid_step.1
     }
 
     /// The envelope at `omega`, recomputed only when the speed changed.
@@ -791,11 +808,9 @@ impl fmi_core::Model for TractionMotor {
         }
         self.check_finite()?;
         self.update_status(ctx, torque_in);
-        // The grid side's average: exact for powers held over the step.
-        let keep = match self.cfg.tau_grid {
-            0.0 => 0.0,
-            tau => (-h / tau).exp(),
-        };
+        // The grid side's average: exact for powers held over the step (the factor cached
+        // for the step size, which importers keep).
+        let keep = self.cfg.grid_keep(h);
         let now = [acc.e_mech / h, acc.e_dc / h];
         for (avg, x) in self.st.grid_power.iter_mut().zip(now) {
             *avg = x + keep * (*avg - x);
