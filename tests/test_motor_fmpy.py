@@ -120,7 +120,9 @@ def test_simulate_fmu_torque_control_with_inputs(motor_fmu):
     for name in r.dtype.names:
         assert np.all(np.isfinite(r[name])), name
     late = r["time"] > 1.3
-    assert abs(r["T_e_avg"][late].mean() - (1500 - 75)) < 100
+    # The torque-bias integrator centres the hysteresis on the reference: the mean torque
+    # follows it within 1 % (the envelope tests hold 2 %).
+    assert abs(r["T_e_avg"][late].mean() - 1500) < 15
     # Motoring: the field runs ahead of the rotor by a small positive slip frequency.
     rotor_hz = 2 * r["omega_rotor"][late] / (2 * math.pi)
     slip = r["f_s"][late] - rotor_hz

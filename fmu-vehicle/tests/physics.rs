@@ -323,9 +323,17 @@ fn constant_torque_from_rest_follows_newton_with_rotating_inertia() {
     car.torque(t_m);
     car.run(0.5, |_| {});
     let (v0, t0) = (car.get(R::v), 0.5);
+    // Eq. (15) computed here: w = 8.63 + 0.07295 v + 0.00112 v² N/t, v in km/h, over the
+    // car's mass in tonnes (a km/h-for-m/s slip in the model moves it by 3.6x in v).
+    let mass_t = car_mass() / 1000.0;
+    let eq15 = |v: f64| {
+        let kmh = 3.6 * v;
+        (8.63 + 0.07295 * kmh + 0.00112 * kmh * kmh) * mass_t
+    };
     let mut mean_res = 0.0;
     let n = 10_000;
-    car.run(1.0, |c| mean_res += c.get(R::F_res) / n as f64);
+    car.run(1.0, |c| mean_res += eq15(c.get(R::v)) / n as f64);
+    assert!((car.get(R::F_res) - eq15(car.get(R::v))).abs() < 1e-9 * eq15(car.get(R::v)));
     let a = (car.get(R::v) - v0) / (1.5 - t0);
     let i = start(R::z_g) / start(R::z_p);
     let r0 = start(R::r0);
