@@ -29,6 +29,7 @@ pub mod hertz;
 pub mod integrators;
 pub mod model;
 pub mod setup;
+pub mod stability;
 pub mod variables;
 
 pub use model::MotorCar;
