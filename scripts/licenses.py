@@ -66,10 +66,14 @@ def linked_crates(package, target):
 
 
 def licence_files(directory):
-    return sorted(
+    files = sorted(
         f for f in os.listdir(directory)
         if f.upper().startswith(LICENSE_PREFIXES) and os.path.isfile(os.path.join(directory, f))
     )
+    # A file that only names the licence (typenum's LICENSE: "MIT OR Apache-2.0") is not a
+    # licence text: dropped where the full texts are beside it.
+    full = [f for f in files if os.path.getsize(os.path.join(directory, f)) >= 100]
+    return full or files
 
 
 def sysroot_doc():
