@@ -6,7 +6,7 @@
 #[allow(dead_code)]
 mod common;
 
-use common::{coupling, fmus, fmus3, root, run, tmp};
+use common::{coupling, fmus, fmus3, root, run, system_of, tmp};
 use cosim::md::{self, Kind};
 use std::path::{Path, PathBuf};
 
@@ -112,26 +112,14 @@ fn an_fmi3_value_reference_used_twice_is_refused() {
 /// The paper-cycle system from `motor` and `car` for 0.3 s at speed control, recording the
 /// coupling at every step.
 fn system(dir: &Path, motor: &Path, car: &Path) -> PathBuf {
-    let mut s = format!(
-        "connections = [{}]\n\n[fmus]\nmotor = \"{}\"\ncar = \"{}\"\n",
-        coupling(),
-        motor.display(),
-        car.display()
-    );
-    for k in 1..=4 {
-        s += &format!("[[instances]]\nname = \"motor{k}\"\nfmu = \"motor\"\n");
-    }
-    s += "[[instances]]\nname = \"car\"\nfmu = \"car\"\n";
-    s += "[simulation]\nstep = 1e-4\nstop_time = 0.3\n";
+    let mut s = String::from("[simulation]\nstep = 1e-4\nstop_time = 0.3\n");
     s += "[[phases]]\nname = \"traction\"\nduration = 0.3\n[phases.set]\n";
     for k in 1..=4 {
         s += &format!("\"motor{k}.omega_ref\" = 153.0\n");
     }
     s += "[[record]]\nfile = \"r.csv\"\ninterval = 1e-4\n";
     s += "variables = [\"car.v\", \"car.omega_m1\", \"motor1.T_e\", \"motor1.i_s_a\", \"car.F_mesh1\"]\n";
-    let p = dir.join("s.toml");
-    std::fs::write(&p, s).unwrap();
-    p
+    system_of(dir, motor, car, &coupling(), &s)
 }
 
 #[test]

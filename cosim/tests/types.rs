@@ -7,7 +7,7 @@
 #[allow(dead_code)]
 mod common;
 
-use common::{c_fmu, coupling, csv, fmus, fmus3, run, tmp};
+use common::{c_fmu, coupling, csv, fields, fmus, fmus3, run, system_of, tmp};
 use cosim::master::{Observe, System};
 use cosim::metrics::{MetricSpec, Metrics};
 use cosim::scenario::Scenario;
@@ -176,22 +176,6 @@ fn flags_scenario(dir: &Path, fa: &Path, fb: &Path, algorithm: &str, one: &str) 
 }
 
 const ONE: &str = "\"a.n_in\" = 7\n\"a.b_in\" = true";
-
-/// The fields of each row of a recording, as written.
-fn fields(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
-    let text = std::fs::read_to_string(path).unwrap();
-    let mut lines = text.lines();
-    let head = lines
-        .next()
-        .unwrap()
-        .split(',')
-        .map(|c| c.trim_matches('"').to_string())
-        .collect();
-    let rows = lines
-        .map(|l| l.split(',').map(String::from).collect())
-        .collect();
-    (head, rows)
-}
 
 /// What the test FMU's system records at the end of step `k` (row k), as the master writes
 /// it: a.count, a.x, a.n_out, a.b_out, a.odd, b.n_out, b.b_out. Gauss–Seidel steps `b` after
@@ -576,17 +560,7 @@ fn ssp_export_carries_integer_and_boolean_connections_and_set_points() {
 /// The coupled system of `motor` and `car` starting from rest at 153 rad/s for `stop` s,
 /// recording every step of `variables` into `r.csv`.
 fn from_rest(dir: &Path, motor: &Path, car: &Path, stop: f64, variables: &[&str]) -> PathBuf {
-    let mut s = format!(
-        "connections = [{}]\n[fmus]\nmotor = \"{}\"\ncar = \"{}\"\n",
-        coupling(),
-        motor.display(),
-        car.display()
-    );
-    for k in 1..=4 {
-        s += &format!("[[instances]]\nname = \"motor{k}\"\nfmu = \"motor\"\n");
-    }
-    s += "[[instances]]\nname = \"car\"\nfmu = \"car\"\n";
-    s += &format!("[simulation]\nstep = 1e-4\nstop_time = {stop}\n");
+    let mut s = format!("[simulation]\nstep = 1e-4\nstop_time = {stop}\n");
     s += &format!("[[phases]]\nname = \"start\"\nduration = {stop}\n[phases.set]\n");
     for k in 1..=4 {
         s += &format!("\"motor{k}.omega_ref\" = 153.0\n");
@@ -596,9 +570,7 @@ fn from_rest(dir: &Path, motor: &Path, car: &Path, stop: f64, variables: &[&str]
         "[[record]]\nfile = \"r.csv\"\ninterval = 1e-4\nvariables = [{}]\n",
         quoted.join(", ")
     );
-    let p = dir.join("s.toml");
-    std::fs::write(&p, s).unwrap();
-    p
+    system_of(dir, motor, car, &coupling(), &s)
 }
 
 /// A start value of the motor's model description.

@@ -47,6 +47,13 @@ pub fn tmp(name: &str) -> TempDir {
 /// The paper-cycle system with the given simulation and phase sections.
 pub fn scenario(dir: &Path, body: &str, connections: &str) -> PathBuf {
     let (motor, car) = fmus();
+    system_of(dir, &motor, &car, connections, body)
+}
+
+/// The paper-cycle system of four instances of `motor` and one of `car` (FMUs of any version)
+/// with `connections` and the simulation, phase and record sections `body`, written to
+/// `dir/s.toml`.
+pub fn system_of(dir: &Path, motor: &Path, car: &Path, connections: &str, body: &str) -> PathBuf {
     let mut s = format!(
         "connections = [{connections}]\n\n[fmus]\nmotor = \"{}\"\ncar = \"{}\"\n",
         motor.display(),
@@ -78,7 +85,8 @@ pub fn run(path: &Path, out: &Path) -> Result<cosim::master::Summary, String> {
         .map_err(|e| e.to_string())
 }
 
-pub fn csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
+/// The header and the fields of each row of a recording, as written.
+pub fn fields(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
     let text = std::fs::read_to_string(path).unwrap();
     let mut lines = text.lines();
     let head = lines
@@ -87,12 +95,17 @@ pub fn csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
         .split(',')
         .map(|s| s.trim_matches('"').to_string())
         .collect();
-    (
-        head,
-        lines
-            .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
-            .collect(),
-    )
+    let rows = lines
+        .map(|l| l.split(',').map(String::from).collect())
+        .collect();
+    (head, rows)
+}
+
+/// A recording of numbers: [`fields`] parsed.
+pub fn csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
+    let (head, rows) = fields(path);
+    let parse = |r: Vec<String>| r.iter().map(|x| x.parse().unwrap()).collect();
+    (head, rows.into_iter().map(parse).collect())
 }
 
 /// `fmu` with its modelDescription.xml passed through `edit`, written to `out`; every other
