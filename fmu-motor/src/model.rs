@@ -38,6 +38,8 @@ struct Config {
     /// The DC-link voltage the vectors, the envelope's voltage and the guard are for, V.
     vdc: f64,
     vdc_min: f64,
+    /// The rated DC-link voltage, V.
+    vdc_nom: f64,
     /// Averaging time of the grid power, s (0: each step's means).
     tau_grid: f64,
     /// The step size and `e^{−h/τ_grid}` for it.
@@ -104,15 +106,21 @@ const OVERSPEED: u16 = 8;
 const BLOCKED: u16 = 1024;
 /// Blocked with the back-EMF above what the DC link clamps: the diodes would conduct.
 const DIODES: u16 = 2048;
+/// The DC-link voltage above the inverter's rating ([`OVERVOLTAGE_RATIO`] × `Vdc_nom`).
+const OVERVOLTAGE: u16 = 4096;
+/// Highest DC-link voltage over its rated one that the model serves: EN 50163's highest
+/// non-permanent catenary voltage is 29 kV of 25 kV (1.16 ×), and the DC link follows the
+/// line; beyond 1.2 × the inverter is outside its rating. [E]
+const OVERVOLTAGE_RATIO: f64 = 1.2;
 /// Every flag `status` may hold.
-const ALL_FLAGS: i32 = 4095;
+const ALL_FLAGS: i32 = 8191;
 /// How long a flag must stay clear before its next rise counts as a new episode (and warns
 /// again), s: a flag that flickers at a threshold (a speed hovering at the fade's start, the
 /// current guard acting every few samples) logs once.
 const EPISODE_GAP: f64 = 0.1;
 
 /// What a rising status flag means, for the warning.
-const WARNINGS: [(u16, &str); 10] = [
+const WARNINGS: [(u16, &str); 11] = [
     (
         event::LIMITED,
         "torque reference beyond the envelope, limited to T_limit",
@@ -148,6 +156,10 @@ const WARNINGS: [(u16, &str); 10] = [
     (
         BLOCKED,
         "pulses blocked (pulse_block, or Vdc below Vdc_min): zero torque, the stator open",
+    ),
+    (
+        OVERVOLTAGE,
+        "DC-link voltage Vdc above 1.2 x Vdc_nom: beyond the inverter's rating (EN 50163 allows the line 1.16 x nominal), the model goes on as if the devices could take it",
     ),
     (
         DIODES,
@@ -320,6 +332,7 @@ impl Config {
             env_omega: omega,
             vdc,
             vdc_min: v[R::Vdc_min],
+            vdc_nom: v[R::Vdc_nom],
             tau_grid: v[R::tau_grid],
             grid_step: (0.0, 0.0),
             k_u,
@@ -669,6 +682,9 @@ impl TractionMotor {
         let cfg = &self.cfg;
         let st = &mut self.st;
         let mut status = st.dtc.events;
+        if cfg.vdc > OVERVOLTAGE_RATIO * cfg.vdc_nom {
+            status |= OVERVOLTAGE;
+        }
         if st.omega.abs() > cfg.dtc.envelope.omega_max {
             status |= OVERSPEED;
         }

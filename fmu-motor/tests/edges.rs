@@ -694,3 +694,24 @@ fn a_rollback_from_a_stop_with_a_zero_reference_is_held_and_flagged() {
         "{log:#?}"
     );
 }
+
+#[test]
+fn a_dc_link_above_the_inverters_rating_is_flagged_once() {
+    // The bound is 1.2 x Vdc_nom (the status description): 3500 V is within it, 3700 V beyond.
+    let limit = 1.2 * start_value(R::Vdc_nom);
+    for (vdc, beyond) in [(3500.0, false), (3700.0, true)] {
+        assert_eq!(vdc > limit, beyond);
+        let mut m = torque_mode(200.0, 1000.0, &[]);
+        let log = m.messages();
+        m.set(R::Vdc, vdc);
+        m.run(0.3, |m| {
+            assert_eq!(m.geti(I::status) & 4096 != 0, beyond, "{vdc} V")
+        });
+        let log = log.lock().unwrap();
+        let warned = log
+            .iter()
+            .filter(|m| m.contains("beyond the inverter's rating"))
+            .count();
+        assert_eq!(warned, usize::from(beyond), "{log:#?}");
+    }
+}
