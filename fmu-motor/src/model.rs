@@ -110,7 +110,7 @@ const DIODES: u16 = 2048;
 const OVERVOLTAGE: u16 = 4096;
 /// Highest DC-link voltage over its rated one that the model serves: EN 50163's highest
 /// non-permanent catenary voltage is 29 kV of 25 kV (1.16 ×), and the DC link follows the
-/// line; beyond 1.2 × the inverter is outside its rating. [E]
+/// line; beyond 1.2 × the inverter is outside its rating (an estimate, tag E).
 const OVERVOLTAGE_RATIO: f64 = 1.2;
 /// Every flag `status` may hold.
 const ALL_FLAGS: i32 = 8191;
